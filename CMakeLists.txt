@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(legkit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only kinematics and gait generation for small humanoid robots")
+
+# Tests, examples and benchmarks only when legkit is the top-level project, so
+# that users who add_subdirectory() or find_package() it never see them.
+option(LEGKIT_BUILD_TESTS "Build legkit's tests" ${PROJECT_IS_TOP_LEVEL})
+option(LEGKIT_BUILD_EXAMPLES "Build legkit's examples" ${PROJECT_IS_TOP_LEVEL})
+option(LEGKIT_BUILD_BENCHMARKS "Build legkit's benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(LEGKIT_WARNINGS_AS_ERRORS "Treat warnings in legkit's own code as errors" OFF)
+option(LEGKIT_BUILD_SIMULATION "Build the MuJoCo harness, its tests and demo" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(legkit INTERFACE)
+add_library(legkit::legkit ALIAS legkit)
+target_include_directories(legkit INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(legkit INTERFACE cxx_std_20)
+target_link_libraries(legkit INTERFACE Eigen3::Eigen)
+
+# ---- install / export -------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS legkit EXPORT legkitTargets)
+install(DIRECTORY include/legkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT legkitTargets NAMESPACE legkit::
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/legkit)
+configure_package_config_file(cmake/legkitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/legkitConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/legkit)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/legkitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/legkitConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/legkitConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/legkit)
+
+# ---- the project's own programs ---------------------------------------------
+if(LEGKIT_BUILD_TESTS OR LEGKIT_BUILD_EXAMPLES OR LEGKIT_BUILD_BENCHMARKS)
+  # Warnings for legkit's own code only (never on the interface target).
+  add_library(legkit_warnings INTERFACE)
+  target_compile_options(legkit_warnings INTERFACE -Wall -Wextra -Wpedantic
+    $<$<BOOL:${LEGKIT_WARNINGS_AS_ERRORS}>:-Werror>)
+endif()
+
+if(LEGKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LEGKIT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(LEGKIT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

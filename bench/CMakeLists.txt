@@ -1,0 +1,9 @@
+# One benchmark binary: every bench/*.cpp, with KDL linked so peers run in the
+# same process and the figures are ratios from one run.
+find_package(benchmark REQUIRED)
+find_package(orocos_kdl REQUIRED)
+file(GLOB legkit_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(legkit_bench ${legkit_bench_sources})
+target_include_directories(legkit_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(legkit_bench PRIVATE legkit::legkit legkit_warnings
+  benchmark::benchmark benchmark::benchmark_main ${orocos_kdl_LIBRARIES})

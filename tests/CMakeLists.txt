@@ -1,0 +1,28 @@
+# One executable per test file (tests/test_*.cpp), so the two cores build them
+# in parallel; tests/sim/test_*.cpp additionally link MuJoCo.
+find_package(doctest REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+add_library(legkit_doctest_main STATIC doctest_main.cpp)
+target_link_libraries(legkit_doctest_main PUBLIC doctest::doctest legkit::legkit legkit_warnings)
+target_include_directories(legkit_doctest_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(legkit_add_test file)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file} ${ARGN})
+  target_link_libraries(${name} PRIVATE legkit_doctest_main)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+endfunction()
+
+file(GLOB legkit_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(t IN LISTS legkit_unit_tests)
+  legkit_add_test(${t})
+  get_filename_component(name ${t} NAME_WE)
+  target_include_directories(${name} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(${name} PRIVATE ${orocos_kdl_LIBRARIES})
+endforeach()
+
+if(LEGKIT_BUILD_SIMULATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+  add_subdirectory(sim)
+endif()
