@@ -1,0 +1,82 @@
+// Forward kinematics (thesis §2.2, §5.2): the pose of every joint's distal
+// frame in the base frame. The loop over joints is unrolled at compile time;
+// each joint kind applies only its own cheap transform.
+#pragma once
+
+#include "legkit/chain/model.hpp"
+#include "legkit/core/static_for.hpp"
+
+namespace legkit {
+namespace detail {
+
+/// The joint frame: parent body frame moved by the joint's placement.
+template <class S>
+void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) {
+  X_joint.p.noalias() = X_parent.R * j.p0;
+  X_joint.p += X_parent.p;
+  if (j.R0_is_identity) {
+    X_joint.R = X_parent.R;
+  } else {
+    X_joint.R.noalias() = X_parent.R * j.R0;
+  }
+}
+
+template <class Joint, class S, class Chain>
+void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<Chain, S>& d,
+             std::size_t i) {
+  using std::cos; using std::sin;
+  Pose<S>& X = d.X_BaseBody[i];
+  if constexpr (Joint::kind == JointKind::fixed) {
+    place(j, X_parent, X);
+  } else if constexpr (Joint::kind == JointKind::revolute) {
+    place(j, X_parent, X);
+    d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
+    d.p_axis[i] = X.p;
+    detail::post_rotate<Joint::axis>(X.R, cos(q), S(Joint::sign) * sin(q));
+  } else if constexpr (Joint::kind == JointKind::prismatic) {
+    place(j, X_parent, X);
+    d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
+    d.p_axis[i] = X.p;
+    X.p += d.axis[i] * q;
+  } else if constexpr (Joint::kind == JointKind::parallelogram) {
+    place(j, X_parent, X);
+    d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
+    d.p_axis[i] = X.p;
+    d.cos_q[i] = cos(q);
+    d.sin_q[i] = S(Joint::sign) * sin(q);
+    const Vec3<S> bar = detail::rotate_vector<Joint::axis>(j.bar, d.cos_q[i], d.sin_q[i]);
+    X.p.noalias() += X.R * bar;  // orientation unchanged: the second axis turns back by -q
+  } else {  // DH rows: the joint axis is the parent frame's z
+    const S theta = Joint::kind == JointKind::dh_revolute ? j.dh_theta + q : j.dh_theta;
+    const S dz = Joint::kind == JointKind::dh_prismatic ? j.dh_d + q : j.dh_d;
+    d.axis[i] = X_parent.R.col(2);
+    d.p_axis[i] = X_parent.p;
+    X.R = X_parent.R;
+    detail::post_rotate<Axis::Z>(X.R, cos(theta), sin(theta));
+    X.p = X_parent.p + d.axis[i] * dz + X.R.col(0) * j.dh_r;
+    detail::post_rotate<Axis::X>(X.R, j.dh_cos_alpha, j.dh_sin_alpha);
+  }
+}
+
+}  // namespace detail
+
+/// Fills data.X_BaseBody (every joint's distal frame), data.axis and
+/// data.p_axis for configuration q. Returns the tip pose X_BaseTip.
+template <class Chain_, class Scalar_, class Derived>
+const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
+                                        Data<Chain_, Scalar_>& data,
+                                        const Eigen::MatrixBase<Derived>& q) {
+  static_assert(Derived::SizeAtCompileTime == Chain_::dof, "q has the chain's DoF count");
+  const Pose<Scalar_> X_identity{};
+  detail::static_for<Chain_::n_joints>([&](auto I) {
+    constexpr std::size_t i = decltype(I)::value;
+    using Joint = typename Chain_::template joint<i>;
+    constexpr int k = Chain_::dof_index[i];
+    const Pose<Scalar_>& X_parent = i == 0 ? X_identity : data.X_BaseBody[i == 0 ? 0 : i - 1];
+    const Scalar_ qi = k >= 0 ? Scalar_(q(k >= 0 ? k : 0)) : Scalar_(0);
+    detail::fk_step<Joint>(model.joints[i], X_parent, qi, data, i);
+  });
+  return data.X_BaseTip();
+}
+
+}  // namespace legkit

@@ -1,0 +1,119 @@
+// Model (immutable numbers of a chain, prepared once from its geometry) and
+// Data (the workspace the algorithms fill), as in Pinocchio. Both fixed-size:
+// nothing allocates after construction.
+#pragma once
+
+#include "legkit/chain/chain.hpp"
+#include "legkit/chain/geometry.hpp"
+#include "legkit/core/pose.hpp"
+#include "legkit/core/rotation.hpp"
+
+namespace legkit {
+namespace detail {
+
+/// One joint's numbers in the form the algorithms use.
+template <class S> struct JointModel {
+  Mat3<S> R0 = Mat3<S>::Identity();  ///< placement rotation (or DH: unused)
+  Vec3<S> p0 = Vec3<S>::Zero();      ///< placement translation
+  bool R0_is_identity = true;        ///< skip a 3×3 product when the placement only translates
+  Vec3<S> bar = Vec3<S>::Zero();     ///< parallelogram bar vector
+  S dh_theta{}, dh_d{}, dh_r{}, dh_cos_alpha{1}, dh_sin_alpha{};
+  S lower{}, upper{};
+  S mass{};
+  Vec3<S> com = Vec3<S>::Zero();
+  S bar_mass{};
+  Vec3<S> bar_com = Vec3<S>::Zero();
+};
+
+}  // namespace detail
+
+/// Invariant: masses are >= 0 and lower <= upper for every degree of freedom.
+template <class Chain_, class Scalar_> class Model {
+ public:
+  using Chain = Chain_;
+  using Scalar = Scalar_;
+  static constexpr int dof = Chain_::dof;
+  static constexpr std::size_t n_joints = Chain_::n_joints;
+  using Configuration = Vec<Scalar_, dof>;
+
+  /// Builds the model from a geometry of any scalar type (e.g. double numbers
+  /// for a float or autodiff model).
+  template <class G> explicit Model(const ChainGeometry<Chain_, G>& g) {
+    using std::cos; using std::sin;
+    const auto S = [](const G& v) { return Scalar_(static_cast<double>(detail::value_of(v))); };
+    base_mass = S(g.base.mass);
+    base_com = Vec3<Scalar_>(S(g.base.com[0]), S(g.base.com[1]), S(g.base.com[2]));
+    total_mass = base_mass;
+    for (std::size_t i = 0; i < n_joints; ++i) {
+      const JointGeometry<G>& jg = g.joints[i];
+      detail::JointModel<Scalar_>& j = joints[i];
+      const auto& o = jg.origin;
+      j.R0_is_identity = o.roll == G(0) && o.pitch == G(0) && o.yaw == G(0);
+      j.R0 = rpy(S(o.roll), S(o.pitch), S(o.yaw));
+      j.p0 = Vec3<Scalar_>(S(o.x), S(o.y), S(o.z));
+      j.bar = Vec3<Scalar_>(S(jg.bar[0]), S(jg.bar[1]), S(jg.bar[2]));
+      j.dh_theta = S(jg.dh.theta);
+      j.dh_d = S(jg.dh.d);
+      j.dh_r = S(jg.dh.r);
+      j.dh_cos_alpha = cos(S(jg.dh.alpha));
+      j.dh_sin_alpha = sin(S(jg.dh.alpha));
+      j.lower = S(jg.limits.lower);
+      j.upper = S(jg.limits.upper);
+      j.mass = S(jg.body.mass);
+      j.com = Vec3<Scalar_>(S(jg.body.com[0]), S(jg.body.com[1]), S(jg.body.com[2]));
+      j.bar_mass = S(jg.bar_body.mass);
+      j.bar_com = Vec3<Scalar_>(S(jg.bar_body.com[0]), S(jg.bar_body.com[1]), S(jg.bar_body.com[2]));
+      total_mass += j.mass + j.bar_mass;
+      const int k = Chain_::dof_index[i];
+      if (k >= 0) {
+        q_lower(k) = j.lower;
+        q_upper(k) = j.upper;
+      }
+    }
+  }
+
+  std::array<detail::JointModel<Scalar_>, n_joints> joints{};
+  Scalar_ base_mass{};
+  Vec3<Scalar_> base_com = Vec3<Scalar_>::Zero();
+  Scalar_ total_mass{};
+  Configuration q_lower = Configuration::Zero();
+  Configuration q_upper = Configuration::Zero();
+
+  /// q clamped into the joint limits (NaN entries become the limit midpoint).
+  Configuration clamp(const Configuration& q) const {
+    Configuration out;
+    for (int k = 0; k < dof; ++k)
+      out(k) = detail::is_finite(q(k)) ? detail::clamp(q(k), q_lower(k), q_upper(k))
+                                       : Scalar_(0.5) * (q_lower(k) + q_upper(k));
+    return out;
+  }
+
+  bool within_limits(const Configuration& q, const Scalar_& slack = Scalar_(0)) const {
+    for (int k = 0; k < dof; ++k)
+      if (!(q(k) >= q_lower(k) - slack && q(k) <= q_upper(k) + slack)) return false;
+    return true;
+  }
+};
+
+/// Workspace of the algorithms; all quantities are expressed in the chain's
+/// base frame. Filled by forward_kinematics(); read by everything after it.
+template <class Chain_, class Scalar_> struct Data {
+  static constexpr std::size_t n_joints = Chain_::n_joints;
+  static constexpr int dof = Chain_::dof;
+
+  std::array<Pose<Scalar_>, n_joints> X_BaseBody{};      ///< pose of each joint's distal frame
+  std::array<Vec3<Scalar_>, n_joints> axis{};            ///< unit joint axis (DoF joints)
+  std::array<Vec3<Scalar_>, n_joints> p_axis{};          ///< a point on the joint axis
+  std::array<Scalar_, n_joints> cos_q{};                 ///< parallelograms: cos, sign·sin of q
+  std::array<Scalar_, n_joints> sin_q{};
+  std::array<Vec3<Scalar_>, n_joints> p_com_body{};      ///< each body's CoM (after com())
+  std::array<Vec3<Scalar_>, n_joints> p_com_bar{};       ///< parallelogram bars' CoM (after com())
+  std::array<Scalar_, n_joints> subtree_mass{};          ///< mass carried by joint i (after com())
+  std::array<Vec3<Scalar_>, n_joints> subtree_moment{};  ///< sum m·p of that mass (after com())
+  Vec3<Scalar_> p_com = Vec3<Scalar_>::Zero();           ///< chain CoM (after com())
+
+  /// The tip: the last joint's distal frame.
+  const Pose<Scalar_>& X_BaseTip() const { return X_BaseBody[n_joints - 1]; }
+};
+
+}  // namespace legkit

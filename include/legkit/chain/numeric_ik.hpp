@@ -1,0 +1,178 @@
+// Damped-least-squares numeric IK over stacked tasks (thesis §5.2, erratum:
+// the error, not the target, is mapped, through a damped inverse). Levenberg-
+// Marquardt steps with step acceptance, joint limits by projection with an
+// active set, bounded iterations; failure is a value, the output always finite
+// and inside the limits.
+#pragma once
+
+#include "legkit/chain/ik_tasks.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace legkit {
+
+enum class IkStatus {
+  converged,       ///< every task within tolerance
+  no_convergence,  ///< the iteration bound was reached while the error still fell
+  singular,        ///< no step reduces the error: out of reach, at a singularity or held by limits
+  invalid_input,   ///< NaN or infinite seed or target; the seed (clamped) is returned
+};
+
+constexpr const char* to_string(IkStatus s) noexcept {
+  switch (s) {
+    case IkStatus::converged: return "converged";
+    case IkStatus::no_convergence: return "no convergence";
+    case IkStatus::singular: return "singular or unreachable";
+    case IkStatus::invalid_input: return "invalid input";
+  }
+  return "?";
+}
+
+template <class Scalar_> struct IkOptions {
+  int max_iterations = 100;                   ///< assumed; warm seeds need 3-10
+  Scalar_ tolerance_position = Scalar_(1e-6);  ///< m
+  Scalar_ tolerance_rotation = Scalar_(1e-6);  ///< rad
+  Scalar_ damping = Scalar_(1e-4);             ///< initial LM damping λ (squared units of e)
+  Scalar_ max_step = Scalar_(0.5);             ///< rad (or m) per joint per iteration
+};
+
+/// Invariant: q is finite and inside the model's limits whatever the status.
+template <class Scalar_, int Dof> struct IkResult {
+  Vec<Scalar_, Dof> q = Vec<Scalar_, Dof>::Zero();
+  IkStatus status = IkStatus::invalid_input;
+  int iterations = 0;
+  Scalar_ position_error{};  ///< worst task, m
+  Scalar_ rotation_error{};  ///< worst task, rad
+  bool ok() const noexcept { return status == IkStatus::converged; }
+};
+
+namespace detail {
+
+template <class S> struct StackError {
+  S cost{};
+  S position{};
+  S rotation{};
+};
+
+template <class M, class D, class E, class J, class... Tasks>
+StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& Jac,
+                                              const Tasks&... tasks) {
+  using S = typename M::Scalar;
+  StackError<S> out;
+  int row = 0;
+  const auto one = [&](const auto& task) {
+    using T = std::remove_cvref_t<decltype(task)>;
+    Mat<S, T::rows, 1> e_t;
+    Mat<S, T::rows, M::dof> J_t;
+    const TaskError<S> err = task.evaluate(model, data, e_t, J_t);
+    e.template segment<T::rows>(row) = e_t;
+    Jac.template middleRows<T::rows>(row) = J_t;
+    row += T::rows;
+    out.position = out.position < err.position ? err.position : out.position;
+    out.rotation = out.rotation < err.rotation ? err.rotation : out.rotation;
+  };
+  (one(tasks), ...);
+  out.cost = e.squaredNorm();
+  return out;
+}
+
+}  // namespace detail
+
+/// Solves for q such that every task reaches its target, starting from q_seed.
+/// Never allocates, never throws; see IkStatus for the outcomes.
+template <class Chain_, class Scalar_, class DerivedQ, class... Tasks>
+IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
+                                        Data<Chain_, Scalar_>& data,
+                                        const Eigen::MatrixBase<DerivedQ>& q_seed,
+                                        const IkOptions<Scalar_>& options, const Tasks&... tasks) {
+  using S = Scalar_;
+  constexpr int N = Chain_::dof;
+  constexpr int R = (Tasks::rows + ... + 0);
+  static_assert(sizeof...(Tasks) > 0, "at least one task");
+  static_assert((IkTask<Tasks, Model<Chain_, S>, Data<Chain_, S>> && ...), "tasks model IkTask");
+  using Q = Vec<S, N>;
+
+  IkResult<S, N> result;
+  const Q seed = q_seed;
+  result.q = model.clamp(seed);
+  Mat<S, R, 1> e;
+  Mat<S, R, N> J;
+
+  forward_kinematics(model, data, result.q);
+  detail::StackError<S> err = detail::evaluate_stack(model, data, e, J, tasks...);
+  result.position_error = err.position;
+  result.rotation_error = err.rotation;
+  if (!detail::all_finite(seed) || !detail::is_finite(err.cost) || !detail::all_finite(J)) {
+    result.status = IkStatus::invalid_input;
+    return result;
+  }
+
+  const auto converged = [&](const detail::StackError<S>& x) {
+    return x.position <= options.tolerance_position && x.rotation <= options.tolerance_rotation;
+  };
+  S lambda = options.damping;
+  const S lambda_max = S(1e8);
+  result.status = IkStatus::no_convergence;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    if (converged(err)) {
+      result.status = IkStatus::converged;
+      break;
+    }
+    result.iterations = it + 1;
+    const Q g = J.transpose() * e;  // descent direction of the cost
+    Mat<S, N, N> H = J.transpose() * J;
+    // Active set: a joint at a limit that the step would push further out stays put.
+    Eigen::Matrix<bool, N, 1> frozen;
+    for (int k = 0; k < N; ++k)
+      frozen(k) = (result.q(k) <= model.q_lower(k) && g(k) < S(0)) ||
+                  (result.q(k) >= model.q_upper(k) && g(k) > S(0));
+    bool accepted = false;
+    while (!accepted && lambda < lambda_max) {
+      Mat<S, N, N> A = H;
+      Q b = g;
+      for (int k = 0; k < N; ++k) {
+        A(k, k) += lambda * (S(1) + H(k, k));
+        if (frozen(k)) {
+          A.row(k).setZero();
+          A.col(k).setZero();
+          A(k, k) = S(1);
+          b(k) = S(0);
+        }
+      }
+      Q dq = A.ldlt().solve(b);
+      const S step = dq.template lpNorm<Eigen::Infinity>();
+      if (!detail::is_finite(step)) {
+        lambda *= S(10);
+        continue;
+      }
+      if (step > options.max_step) dq *= options.max_step / step;
+      const Q q_new = model.clamp(result.q + dq);
+      forward_kinematics(model, data, q_new);
+      Mat<S, R, 1> e_new;
+      Mat<S, R, N> J_new;
+      const detail::StackError<S> err_new = detail::evaluate_stack(model, data, e_new, J_new, tasks...);
+      if (detail::is_finite(err_new.cost) && err_new.cost < err.cost) {
+        result.q = q_new;
+        e = e_new;
+        J = J_new;
+        err = err_new;
+        lambda = lambda * S(0.3) < S(1e-12) ? S(1e-12) : lambda * S(0.3);
+        accepted = true;
+      } else {
+        lambda *= S(10);
+      }
+    }
+    if (!accepted) {
+      result.status = converged(err) ? IkStatus::converged : IkStatus::singular;
+      break;
+    }
+  }
+  if (result.status == IkStatus::no_convergence && converged(err)) result.status = IkStatus::converged;
+  result.position_error = err.position;
+  result.rotation_error = err.rotation;
+  // Leave data at the returned configuration.
+  forward_kinematics(model, data, result.q);
+  return result;
+}
+
+}  // namespace legkit

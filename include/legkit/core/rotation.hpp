@@ -1,0 +1,86 @@
+// Rotations: elementary rotations about x, y, z (thesis §2.2, with the
+// erratum in Ry corrected), roll-pitch-yaw, cheap right-multiplication by an
+// axis rotation, and the rotation error (log map) used by the numeric IK.
+#pragma once
+
+#include "legkit/core/scalar.hpp"
+
+#include <Eigen/Geometry>
+
+namespace legkit {
+
+/// A coordinate axis of a frame.
+enum class Axis : int { X = 0, Y = 1, Z = 2 };
+
+template <class Scalar_> Mat3<Scalar_> rot_x(const Scalar_& angle) {
+  using std::cos; using std::sin;
+  const Scalar_ c = cos(angle), s = sin(angle);
+  Mat3<Scalar_> R;
+  R << Scalar_(1), Scalar_(0), Scalar_(0), Scalar_(0), c, -s, Scalar_(0), s, c;
+  return R;
+}
+
+template <class Scalar_> Mat3<Scalar_> rot_y(const Scalar_& angle) {
+  using std::cos; using std::sin;
+  const Scalar_ c = cos(angle), s = sin(angle);
+  Mat3<Scalar_> R;
+  R << c, Scalar_(0), s, Scalar_(0), Scalar_(1), Scalar_(0), -s, Scalar_(0), c;
+  return R;
+}
+
+template <class Scalar_> Mat3<Scalar_> rot_z(const Scalar_& angle) {
+  using std::cos; using std::sin;
+  const Scalar_ c = cos(angle), s = sin(angle);
+  Mat3<Scalar_> R;
+  R << c, -s, Scalar_(0), s, c, Scalar_(0), Scalar_(0), Scalar_(0), Scalar_(1);
+  return R;
+}
+
+/// R = Rz(yaw)·Ry(pitch)·Rx(roll), the URDF/REP-103 roll-pitch-yaw convention.
+template <class Scalar_>
+Mat3<Scalar_> rpy(const Scalar_& roll, const Scalar_& pitch, const Scalar_& yaw) {
+  return rot_z(yaw) * rot_y(pitch) * rot_x(roll);
+}
+
+/// Unit vector of an axis, with a sign.
+template <class Scalar_, Axis A, int Sign = 1> Vec3<Scalar_> axis_vector() {
+  Vec3<Scalar_> v = Vec3<Scalar_>::Zero();
+  v(static_cast<int>(A)) = Scalar_(Sign);
+  return v;
+}
+
+namespace detail {
+
+/// R <- R·Rot_A(angle) given c = cos(angle), s = sin(angle): two columns change,
+/// twelve multiplications instead of a 3×3 product.
+template <Axis A, class Derived, class S>
+void post_rotate(Eigen::MatrixBase<Derived>& R, const S& c, const S& s) {
+  constexpr int i = (static_cast<int>(A) + 1) % 3;  // the two columns that turn
+  constexpr int j = (static_cast<int>(A) + 2) % 3;
+  const Vec3<S> ci = R.col(i), cj = R.col(j);
+  R.col(i) = c * ci + s * cj;
+  R.col(j) = c * cj - s * ci;
+}
+
+/// Rot_A(angle)·v given c and s.
+template <Axis A, class S> Vec3<S> rotate_vector(const Vec3<S>& v, const S& c, const S& s) {
+  constexpr int i = (static_cast<int>(A) + 1) % 3;
+  constexpr int j = (static_cast<int>(A) + 2) % 3;
+  Vec3<S> out = v;
+  out(i) = c * v(i) - s * v(j);
+  out(j) = s * v(i) + c * v(j);
+  return out;
+}
+
+}  // namespace detail
+
+/// The rotation vector w (axis times angle, |w| <= pi) with exp([w]x)·R_current
+/// = R_target, i.e. the error expressed in the frame both are given in.
+template <class Scalar_>
+Vec3<Scalar_> rotation_error(const Mat3<Scalar_>& R_target, const Mat3<Scalar_>& R_current) {
+  const Mat3<Scalar_> R_err = R_target * R_current.transpose();
+  const Eigen::AngleAxis<Scalar_> aa(R_err);
+  return aa.axis() * aa.angle();
+}
+
+}  // namespace legkit

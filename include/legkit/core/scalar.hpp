@@ -1,0 +1,52 @@
+// Scalar and fixed-size Eigen aliases used throughout legkit.
+// Every algorithm is templated on the scalar so it runs on float, double and an
+// autodiff scalar (Eigen's AutoDiffScalar), as Pinocchio does.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace legkit {
+
+template <class Scalar_> using Vec3 = Eigen::Matrix<Scalar_, 3, 1>;
+template <class Scalar_> using Mat3 = Eigen::Matrix<Scalar_, 3, 3>;
+template <class Scalar_, int N> using Vec = Eigen::Matrix<Scalar_, N, 1>;
+template <class Scalar_, int Rows, int Cols> using Mat = Eigen::Matrix<Scalar_, Rows, Cols>;
+
+/// pi in the scalar's own precision.
+template <class Scalar_> inline constexpr Scalar_ pi_v = Scalar_(3.14159265358979323846L);
+
+/// Standard gravity, m/s^2 (CGPM 1901 conventional value).
+template <class Scalar_> inline constexpr Scalar_ gravity_v = Scalar_(9.80665L);
+
+namespace detail {
+
+/// The plain value of a scalar: itself for float/double, .value() for autodiff.
+template <class S> constexpr auto value_of(const S& x) noexcept {
+  if constexpr (std::is_arithmetic_v<S>) {
+    return x;
+  } else {
+    return value_of(x.value());
+  }
+}
+
+template <class S> constexpr bool is_finite(const S& x) noexcept {
+  return std::isfinite(value_of(x));
+}
+
+template <class Derived> bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!is_finite(m(i, j))) return false;
+  return true;
+}
+
+template <class S> constexpr S clamp(const S& x, const S& lo, const S& hi) noexcept {
+  return x < lo ? lo : (hi < x ? hi : x);
+}
+
+}  // namespace detail
+}  // namespace legkit

@@ -1,0 +1,25 @@
+// Compile-time loops over a chain's joints: the body of the loop is
+// instantiated once per joint index, so each joint kind gets its own code.
+#pragma once
+
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+
+namespace legkit::detail {
+
+template <std::size_t I> using index_c = std::integral_constant<std::size_t, I>;
+
+/// Calls f(index_c<0>{}), ..., f(index_c<N-1>{}) in order.
+template <std::size_t N, class F> constexpr void static_for(F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) { (f(index_c<I>{}), ...); }
+  (std::make_index_sequence<N>{});
+}
+
+/// Calls f(index_c<N-1>{}), ..., f(index_c<0>{}) in order.
+template <std::size_t N, class F> constexpr void static_for_reverse(F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) { (f(index_c<N - 1 - I>{}), ...); }
+  (std::make_index_sequence<N>{});
+}
+
+}  // namespace legkit::detail

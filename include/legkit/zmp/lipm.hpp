@@ -1,0 +1,95 @@
+// Linear inverted pendulum (3D-LIPM) and its discrete cart-table model with jerk
+// input: thesis §6.3.2, digest §5.3 (corrected axes: p_x = x − (z_c/g)·ẍ,
+// p_y = y − (z_c/g)·ÿ), Kajita et al. 2003, ICRA, eqs. (5)–(9).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "legkit/zmp/zmp_error.hpp"
+
+namespace legkit::zmp {
+
+/// Standard gravity [m/s²] (ISO 80000-3 / CGPM 1901). Default for every model here.
+template <class Scalar_>
+inline constexpr Scalar_ kStandardGravity_mps2 = Scalar_(9.80665);
+
+/// ZMP of one axis from the CoM position and acceleration of that axis:
+/// p = c − (z_c/g)·c̈ (digest §5.3, corrected form). No checks: callers own z_c > 0.
+template <class Scalar_>
+[[nodiscard]] constexpr Scalar_ zmpFromCom(Scalar_ c_m, Scalar_ c_ddot_mps2, Scalar_ z_c_m,
+                                           Scalar_ g_mps2 = kStandardGravity_mps2<Scalar_>) noexcept {
+  return c_m - (z_c_m / g_mps2) * c_ddot_mps2;
+}
+
+/// Both horizontal axes at once: p_xy = c_xy − (z_c/g)·c̈_xy.
+template <class DerivedC, class DerivedA>
+[[nodiscard]] Eigen::Matrix<typename DerivedC::Scalar, 2, 1> zmpFromCom(
+    const Eigen::MatrixBase<DerivedC>& c_xy_m, const Eigen::MatrixBase<DerivedA>& c_ddot_xy_mps2,
+    typename DerivedC::Scalar z_c_m,
+    typename DerivedC::Scalar g_mps2 = kStandardGravity_mps2<typename DerivedC::Scalar>) noexcept {
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedC, 2);
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedA, 2);
+  return c_xy_m - (z_c_m / g_mps2) * c_ddot_xy_mps2;
+}
+
+/// Discrete cart-table model of one horizontal axis (Kajita 2003, eq. 9):
+///   x(k+1) = A·x(k) + B·u(k),  p(k) = C·x(k),
+/// state x = (position [m], velocity [m/s], acceleration [m/s²]), input u = jerk
+/// [m/s³] held over one sample of dt seconds (exact zero-order-hold discretisation).
+/// Invariant: dt_s > 0, z_c_m > 0, g_mps2 > 0, all finite (enforced by create()).
+template <class Scalar_>
+struct CartTableModel {
+  using Scalar = Scalar_;
+  using State = Eigen::Matrix<Scalar, 3, 1>;
+
+  Eigen::Matrix<Scalar, 3, 3> A;
+  Eigen::Matrix<Scalar, 3, 1> B;
+  Eigen::Matrix<Scalar, 1, 3> C;
+  Scalar dt_s;
+  Scalar z_c_m;
+  Scalar g_mps2;
+
+  /// Checks the arguments and builds A, B, C. Error values: non_positive_sample_time,
+  /// non_positive_com_height, non_positive_gravity.
+  [[nodiscard]] static Result<CartTableModel> create(
+      Scalar dt_s, Scalar z_c_m, Scalar g_mps2 = kStandardGravity_mps2<Scalar>) {
+    using std::isfinite;
+    if (!(isfinite(dt_s) && dt_s > Scalar(0))) return ZmpError::non_positive_sample_time;
+    if (!(isfinite(z_c_m) && z_c_m > Scalar(0))) return ZmpError::non_positive_com_height;
+    if (!(isfinite(g_mps2) && g_mps2 > Scalar(0))) return ZmpError::non_positive_gravity;
+    CartTableModel m;
+    const Scalar dt = dt_s;
+    m.A << Scalar(1), dt, dt * dt / Scalar(2),  //
+        Scalar(0), Scalar(1), dt,               //
+        Scalar(0), Scalar(0), Scalar(1);
+    m.B << dt * dt * dt / Scalar(6), dt * dt / Scalar(2), dt;
+    m.C << Scalar(1), Scalar(0), -z_c_m / g_mps2;
+    m.dt_s = dt_s;
+    m.z_c_m = z_c_m;
+    m.g_mps2 = g_mps2;
+    return m;
+  }
+
+  /// One sample ahead under constant jerk.
+  [[nodiscard]] State step(const State& x, Scalar jerk_mps3) const noexcept {
+    State next;
+    next.noalias() = A * x;
+    next.noalias() += B * jerk_mps3;
+    return next;
+  }
+
+  /// ZMP of the state, p = C·x = c − (z_c/g)·c̈.
+  [[nodiscard]] Scalar zmp(const State& x) const noexcept { return C.dot(x); }
+
+  /// The same model in another scalar (gains are designed in double, run in float).
+  template <class Other_>
+  [[nodiscard]] CartTableModel<Other_> cast() const {
+    return CartTableModel<Other_>{A.template cast<Other_>(), B.template cast<Other_>(),
+                                  C.template cast<Other_>(), Other_(dt_s), Other_(z_c_m),
+                                  Other_(g_mps2)};
+  }
+};
+
+}  // namespace legkit::zmp

@@ -1,0 +1,193 @@
+// ZMP preview controller for the cart-table model (digest §5.3; Katayama et al. 1985,
+// "Design of an optimal controller for a discrete-time system subject to previewable
+// demand"; Kajita et al. 2003, ICRA, eqs. (10)–(13)): integral action on the ZMP error,
+// state feedback and preview feedforward, u(k) = −G_i·Σe − G_x·x(k) − Σ_{j=1..N} G_p(j)·p_ref(k+j).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "legkit/zmp/dare.hpp"
+#include "legkit/zmp/lipm.hpp"
+#include "legkit/zmp/zmp_error.hpp"
+
+namespace legkit::zmp {
+
+/// Design parameters. Defaults are Kajita et al. 2003's setting, except z_c, which
+/// has no default on purpose (take it from the robot, e.g. robots/fumanoid.hpp).
+template <class Scalar_>
+struct PreviewConfig {
+  Scalar_ dt_s = Scalar_(0.005);            ///< sample time (Kajita 2003)
+  Scalar_ com_height_m = Scalar_(0);        ///< z_c, constant CoM height; must be set
+  Scalar_ gravity_mps2 = kStandardGravity_mps2<Scalar_>;
+  Scalar_ weight_zmp_error = Scalar_(1);    ///< Q_e (Kajita 2003)
+  Scalar_ weight_state = Scalar_(0);        ///< Q_x on Δx, times identity (Kajita 2003: 0)
+  Scalar_ weight_jerk = Scalar_(1e-6);      ///< R on Δu (Kajita 2003)
+  Scalar_ preview_s = Scalar_(1.6);         ///< preview time; N = round(preview_s / dt) (Kajita 2003)
+};
+
+/// State of one axis: cart-table state (position m, velocity m/s, acceleration m/s²)
+/// and the running sum of ZMP errors Σ(p − p_ref) [m·samples].
+template <class Scalar_>
+struct PreviewAxisState {
+  Eigen::Matrix<Scalar_, 3, 1> x = Eigen::Matrix<Scalar_, 3, 1>::Zero();
+  Scalar_ error_sum = Scalar_(0);
+  /// At rest at position_m, no accumulated error.
+  void reset(Scalar_ position_m = Scalar_(0)) noexcept {
+    x << position_m, Scalar_(0), Scalar_(0);
+    error_sum = Scalar_(0);
+  }
+};
+
+/// What one step returns. On error the state is left unchanged, jerk = 0 and
+/// zmp_m is the ZMP of the unchanged state (or 0 if that is not finite).
+template <class Scalar_>
+struct PreviewStep {
+  Scalar_ jerk_mps3 = Scalar_(0);                                    ///< u(k)
+  Eigen::Matrix<Scalar_, 3, 1> com = Eigen::Matrix<Scalar_, 3, 1>::Zero();  ///< x(k+1)
+  Scalar_ zmp_m = Scalar_(0);                                        ///< C·x(k+1)
+  ZmpError error = ZmpError::none;
+  [[nodiscard]] bool ok() const noexcept { return error == ZmpError::none; }
+};
+
+/// Immutable gains of the preview controller; one object serves both axes.
+/// Construction (create) solves the DARE in double whatever Scalar_ is, then
+/// casts; it allocates G_p once. step() does not allocate and never throws.
+/// Invariant: horizon() >= 1, all gains finite, closed loop stable.
+template <class Scalar_>
+class PreviewController {
+ public:
+  using Scalar = Scalar_;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  /// Any vector view with unit or non-unit stride binds without a copy
+  /// (a segment, a column or a row of a matrix, a mapped std::array).
+  using Window = Eigen::Ref<const VectorX, 0, Eigen::InnerStride<>>;
+
+  /// Checks the configuration, solves the Riccati equation and computes the gains.
+  [[nodiscard]] static Result<PreviewController> create(const PreviewConfig<Scalar>& cfg) {
+    using std::isfinite;
+    const auto model_d = CartTableModel<double>::create(
+        double(cfg.dt_s), double(cfg.com_height_m), double(cfg.gravity_mps2));
+    if (!model_d) return model_d.error();
+    const double qe = double(cfg.weight_zmp_error), qx = double(cfg.weight_state);
+    const double r = double(cfg.weight_jerk);
+    if (!(isfinite(qe) && isfinite(qx) && isfinite(r)) || qe < 0 || qx < 0 || !(r > 0))
+      return ZmpError::bad_weights;
+    const double n_real = double(cfg.preview_s) / double(cfg.dt_s);
+    if (!isfinite(n_real) || n_real < 0.5 || n_real > 1e5) return ZmpError::bad_horizon;
+    const int N = int(std::lround(n_real));
+
+    const CartTableModel<double>& m = *model_d;
+    using Mat4 = Eigen::Matrix<double, 4, 4>;
+    using Vec4 = Eigen::Matrix<double, 4, 1>;
+    Mat4 At = Mat4::Zero();  // augmented state (e(k), Δx(k)), input Δu(k)
+    At(0, 0) = 1.0;
+    At.block<1, 3>(0, 1) = m.C * m.A;
+    At.block<3, 3>(1, 1) = m.A;
+    Vec4 Bt;
+    Bt(0) = m.C.dot(m.B);
+    Bt.tail<3>() = m.B;
+    Mat4 Qt = Mat4::Zero();
+    Qt(0, 0) = qe;
+    Qt.block<3, 3>(1, 1) = qx * Eigen::Matrix3d::Identity();
+    Eigen::Matrix<double, 1, 1> Rt;
+    Rt(0, 0) = r;
+    Eigen::Matrix<double, 4, 3> Ft;
+    Ft.row(0) = m.C * m.A;
+    Ft.bottomRows<3>() = m.A;
+    const Vec4 It = Vec4::UnitX();
+
+    const auto dare = solveDare<double, 4, 1>(At, Bt, Qt, Rt);
+    if (!dare) return dare.error();
+    const Mat4& P = dare->P;
+    const double s_inv = 1.0 / (r + Bt.dot(P * Bt));
+    const Eigen::Matrix<double, 1, 4> BtP = Bt.transpose() * P;
+    const double Gi = s_inv * BtP.dot(It);
+    const Eigen::Matrix<double, 1, 3> Gx = s_inv * BtP * Ft;
+    const Mat4 Ac = At - Bt * (s_inv * BtP * At);
+    Eigen::VectorXd Gp(N);
+    Gp(0) = -Gi;
+    Vec4 X = -Ac.transpose() * P * It;
+    for (int j = 1; j < N; ++j) {
+      Gp(j) = s_inv * Bt.dot(X);
+      X = Ac.transpose() * X;
+    }
+    if (!std::isfinite(Gi) || !Gx.allFinite() || !Gp.allFinite())
+      return ZmpError::riccati_not_converged;
+
+    PreviewController c;
+    c.model_ = m.cast<Scalar>();
+    c.Gi_ = Scalar(Gi);
+    c.Gx_ = Gx.cast<Scalar>();
+    c.Gp_ = Gp.cast<Scalar>();
+    c.P_ = P;
+    c.dare_residual_ = dare->relative_residual;
+    c.dare_iterations_ = dare->iterations;
+    return c;
+  }
+
+  /// One control step of one axis. window(0) = p_ref(k), window(j) = p_ref(k+j) for
+  /// j = 1..N; window.size() must be >= horizon() + 1 (extra samples are ignored).
+  /// Advances state to k+1. Errors (state untouched): window_too_short,
+  /// non_finite_state, non_finite_reference.
+  [[nodiscard]] PreviewStep<Scalar> step(const Window& window,
+                                         PreviewAxisState<Scalar>& state) const noexcept {
+    PreviewStep<Scalar> out;
+    const bool state_finite = state.x.allFinite() && std::isfinite(state.error_sum);
+    out.com = state_finite ? state.x : Vector3::Zero();
+    out.zmp_m = state_finite ? model_.zmp(state.x) : Scalar(0);
+    if (!state_finite) {
+      out.error = ZmpError::non_finite_state;
+      return out;
+    }
+    if (window.size() < horizon() + 1) {
+      out.error = ZmpError::window_too_short;
+      return out;
+    }
+    const Scalar error_sum = state.error_sum + (out.zmp_m - window(0));
+    const Scalar feedforward = Gp_.dot(window.segment(1, horizon()));
+    const Scalar u = -Gi_ * error_sum - Gx_.dot(state.x) - feedforward;
+    // NaN/inf anywhere in the window propagates into the dot product, so one
+    // check of u covers the whole window at no extra pass.
+    if (!std::isfinite(u) || !std::isfinite(error_sum)) {
+      out.error = ZmpError::non_finite_reference;
+      return out;
+    }
+    const Vector3 next = model_.step(state.x, u);
+    if (!next.allFinite()) {
+      out.error = ZmpError::non_finite_state;
+      return out;
+    }
+    state.x = next;
+    state.error_sum = error_sum;
+    out.jerk_mps3 = u;
+    out.com = next;
+    out.zmp_m = model_.zmp(next);
+    return out;
+  }
+
+  [[nodiscard]] int horizon() const noexcept { return int(Gp_.size()); }
+  [[nodiscard]] Scalar gainIntegral() const noexcept { return Gi_; }                  ///< G_i
+  [[nodiscard]] const Eigen::Matrix<Scalar, 1, 3>& gainState() const noexcept { return Gx_; }  ///< G_x
+  /// G_p(1..N) stored at indices 0..N−1. Note G_p(1) = −G_i.
+  [[nodiscard]] const VectorX& gainPreview() const noexcept { return Gp_; }
+  [[nodiscard]] const CartTableModel<Scalar>& model() const noexcept { return model_; }
+  /// Riccati solution of the augmented 4×4 system, in double, and its quality.
+  [[nodiscard]] const Eigen::Matrix<double, 4, 4>& riccati() const noexcept { return P_; }
+  [[nodiscard]] double riccatiResidual() const noexcept { return dare_residual_; }
+  [[nodiscard]] int riccatiIterations() const noexcept { return dare_iterations_; }
+
+ private:
+  PreviewController() = default;
+  CartTableModel<Scalar> model_{};
+  Scalar Gi_ = Scalar(0);
+  Eigen::Matrix<Scalar, 1, 3> Gx_ = Eigen::Matrix<Scalar, 1, 3>::Zero();
+  VectorX Gp_;
+  Eigen::Matrix<double, 4, 4> P_ = Eigen::Matrix<double, 4, 4>::Zero();
+  double dare_residual_ = 0.0;
+  int dare_iterations_ = 0;
+};
+
+}  // namespace legkit::zmp
