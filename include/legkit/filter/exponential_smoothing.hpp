@@ -1,0 +1,76 @@
+// Exponential smoothing of the walk command, x_t = α·x_{t−1} + (1 − α)·d_t,
+// the filter the thesis chose (§6.4.1, /work/shared/docs/thesis-digest.md §5.4).
+// Erratum applied: a LARGER α smooths MORE (the new sample weighs 1 − α).
+#pragma once
+
+#include "legkit/control/policy_status.hpp"
+#include "legkit/filter/command_filter.hpp"
+#include "legkit/filter/walk_command.hpp"
+
+namespace legkit {
+
+/// α per axis, each in [0, 1]: α = 0 passes d through, α → 1 smooths more
+/// (α = 1 freezes the axis). Step response from x = 0: 1 − x_k = α^k.
+/// Time constant at sample time dt: τ ≈ dt/(1 − α).
+template <class Scalar_>
+struct ExponentialSmoothingParams {
+  /// Default 0.8 on every axis (assumed; tune on the robot): at the thesis'
+  /// behaviour rate of 20 commands/s (§6.4.1) a time constant of about 0.25 s.
+  WalkCommand<Scalar_> alpha = WalkCommand<Scalar_>::Constant(Scalar_(0.8));
+  [[nodiscard]] bool valid() const noexcept {
+    return alpha.allFinite() && (alpha.array() >= Scalar_(0)).all() && (alpha.array() <= Scalar_(1)).all();
+  }
+};
+
+/// Constant cost per sample, no outlier weighting (the thesis' reasons).
+/// reset() starts again from zero (the robot standing), reset(x0) from x0.
+/// Invalid parameters: output zero, status invalid_config.
+template <class Scalar_>
+class ExponentialSmoothing {
+ public:
+  using Scalar = Scalar_;
+  using Params = ExponentialSmoothingParams<Scalar_>;
+  using Command = WalkCommand<Scalar_>;
+
+  ExponentialSmoothing() noexcept = default;
+  explicit ExponentialSmoothing(const Params& params) noexcept : params_(params), valid_(params.valid()) {}
+
+  Command update(const Command& d) noexcept {
+    if (!valid_) {
+      status_ = PolicyStatus::invalid_config;
+      return value_ = Command::Zero();
+    }
+    if (!d.allFinite()) {
+      status_ = PolicyStatus::nonfinite_input;
+      return value_;
+    }
+    const Command x = params_.alpha.cwiseProduct(value_) +
+                      (Command::Ones() - params_.alpha).cwiseProduct(d);
+    if (!x.allFinite()) {  // overflow with huge finite samples
+      status_ = PolicyStatus::nonfinite_input;
+      return value_;
+    }
+    status_ = PolicyStatus::ok;
+    return value_ = x;
+  }
+
+  void reset() noexcept { reset(Command::Zero()); }
+  /// Start from x0 (ignored, i.e. zero, if not finite).
+  void reset(const Command& x0) noexcept {
+    value_ = x0.allFinite() ? x0 : Command::Zero();
+    status_ = PolicyStatus::ok;
+  }
+  [[nodiscard]] const Command& value() const noexcept { return value_; }
+  [[nodiscard]] PolicyStatus status() const noexcept { return valid_ ? status_ : PolicyStatus::invalid_config; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+
+ private:
+  Params params_{};
+  bool valid_ = true;
+  Command value_ = Command::Zero();
+  PolicyStatus status_ = PolicyStatus::ok;
+};
+
+static_assert(CommandFilter<ExponentialSmoothing<double>>);
+
+}  // namespace legkit

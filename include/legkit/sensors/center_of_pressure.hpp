@@ -1,0 +1,89 @@
+// Centre of pressure of one foot from its four load cells at known positions,
+// and the lateral load difference d = (p_bl + p_fl) − (p_br + p_fr) that feeds
+// the ankle/hip strategy (thesis §6.5.3, /work/shared/docs/thesis-digest.md §5.5).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+
+#include "legkit/control/policy_status.hpp"
+#include "legkit/sensors/readings.hpp"
+
+namespace legkit {
+
+template <class Scalar_>
+struct CenterOfPressureParams {
+  FootCellLayout<Scalar_> layout{};
+  /// Per-cell offsets subtracted from the readings, N (calibration; default none).
+  std::array<Scalar_, load_cell::count> cell_offset_N{};
+  /// Below this total load the CoP is not defined, N (assumed: about 2% of the
+  /// FUmanoid's 47 N weight, above the cells' noise).
+  Scalar_ min_total_load_N = Scalar_(1.0);
+};
+
+template <class Scalar_>
+struct CenterOfPressure {
+  /// CoP in the foot frame, m; the origin if !valid.
+  Eigen::Matrix<Scalar_, 2, 1> p_Foot_cop_m = Eigen::Matrix<Scalar_, 2, 1>::Zero();
+  /// Sum of the (offset-corrected, clamped ≥ 0) cell loads used, N.
+  Scalar_ total_load_N = Scalar_(0);
+  bool valid = false;
+  PolicyStatus status = PolicyStatus::ok;
+};
+
+/// CoP = Σ w_i·p_i / Σ w_i with w_i = max(0, reading_i − offset_i). Negative
+/// corrected loads are clamped to 0 (a cell cannot pull), so the CoP always lies
+/// in the convex hull of the cells. A NaN/inf cell is left out (status
+/// nonfinite_input); a dead cell reading 0 simply carries no weight, a
+/// saturated one pulls the CoP towards itself (exclude it via its offset or a
+/// detector's cell_dead()). Total load below min_total_load_N: !valid, origin.
+template <class Scalar_>
+[[nodiscard]] CenterOfPressure<Scalar_> center_of_pressure(const FootLoadCells<Scalar_>& cells,
+                                                           const CenterOfPressureParams<Scalar_>& params = {}) noexcept {
+  CenterOfPressure<Scalar_> out;
+  Eigen::Matrix<Scalar_, 2, 1> moment = Eigen::Matrix<Scalar_, 2, 1>::Zero();
+  for (std::size_t c = 0; c < load_cell::count; ++c) {
+    const Scalar_ w = cells.load_N[c] - params.cell_offset_N[c];
+    if (!std::isfinite(w)) {
+      out.status = PolicyStatus::nonfinite_input;
+      continue;
+    }
+    if (w > Scalar_(0)) {
+      out.total_load_N += w;
+      moment += w * params.layout.p_Foot_cell_m[c];
+    }
+  }
+  if (std::isfinite(out.total_load_N) && out.total_load_N >= params.min_total_load_N && out.total_load_N > Scalar_(0)) {
+    const Eigen::Matrix<Scalar_, 2, 1> p = moment / out.total_load_N;
+    if (p.allFinite()) {
+      out.p_Foot_cop_m = p;
+      out.valid = true;
+    }
+  }
+  if (!std::isfinite(out.total_load_N)) out.total_load_N = Scalar_(0);
+  return out;
+}
+
+template <class Scalar_>
+struct LateralLoadDifference {
+  Scalar_ d_N = Scalar_(0);  ///< left minus right, N; > 0: load on the left cells
+  PolicyStatus status = PolicyStatus::ok;
+};
+
+/// d = (p_bl + p_fl) − (p_br + p_fr) of the support foot (offset-corrected).
+/// Any NaN/inf cell, or an overflowing result: d = 0 (the neutral input of
+/// the ankle/hip PD controller), status nonfinite_input.
+template <class Scalar_>
+[[nodiscard]] LateralLoadDifference<Scalar_> lateral_load_difference(
+    const FootLoadCells<Scalar_>& cells, const std::array<Scalar_, load_cell::count>& cell_offset_N = {}) noexcept {
+  std::array<Scalar_, load_cell::count> p{};
+  for (std::size_t c = 0; c < load_cell::count; ++c) p[c] = cells.load_N[c] - cell_offset_N[c];
+  const Scalar_ d = (p[load_cell::back_left] + p[load_cell::front_left]) -
+                    (p[load_cell::back_right] + p[load_cell::front_right]);
+  if (!std::isfinite(d)) return {Scalar_(0), PolicyStatus::nonfinite_input};
+  return {d, PolicyStatus::ok};
+}
+
+}  // namespace legkit

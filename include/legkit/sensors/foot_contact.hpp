@@ -1,0 +1,192 @@
+// Foot contact from four load cells per foot with the adaptive threshold of
+// thesis §4.2.1 (/work/shared/docs/thesis-digest.md §5.6):
+// S_n = ϑ·S_{n−1} + (1 − ϑ)·ΣM, frozen while both feet or no foot are loaded.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "legkit/control/policy_status.hpp"
+#include "legkit/sensors/readings.hpp"
+
+namespace legkit {
+
+/// Foot index for per-foot arrays.
+namespace foot {
+inline constexpr std::size_t left = 0;
+inline constexpr std::size_t right = 1;
+}  // namespace foot
+
+template <class Scalar_>
+struct FootContactParams {
+  using CellArray = std::array<Scalar_, load_cell::count>;
+  /// Start value of S per foot, N: the mean of the foot's load sum lifted and
+  /// loaded, calibrated before a match (thesis §4.2.1). Default: half the
+  /// FUmanoid's weight, 4.8 kg·9.81 m/s²/2 (digest §1), for cells without offset.
+  std::array<Scalar_, 2> threshold_start_N{Scalar_(23.5), Scalar_(23.5)};
+  /// ϑ in [0, 1]: larger adapts more slowly (thesis: smaller ϑ, faster S).
+  /// Default 0.99 per frame, a time constant of about 1 s at 100 frames/s (assumed).
+  Scalar_ theta = Scalar_(0.99);
+  /// Hysteresis, N: a foot becomes loaded above S + h and lifted below S − h
+  /// (assumed: about 2% of the robot's weight; keeps sensor noise from chattering).
+  Scalar_ hysteresis_N = Scalar_(1.0);
+  /// Per-cell offsets subtracted before summing (calibration; default none).
+  std::array<CellArray, 2> cell_offset_N{};
+  /// Reading at which a cell is saturated (ADC full scale), N. Default: the
+  /// cells' 5 kg range, 49 N (thesis §4.2.1); set it to the robot's full scale.
+  Scalar_ cell_saturation_N = Scalar_(49.0);
+  /// A cell that reads ≥ cell_saturation_N for more than this many consecutive
+  /// frames is treated as dead (excluded from the sum) until it reads below
+  /// saturation again. Default 100 frames = 1 s at 100 frames/s, longer than a
+  /// stance phase at 4 steps/s (assumed).
+  std::uint32_t saturated_frames_dead = 100;
+
+  [[nodiscard]] bool valid() const noexcept {
+    using std::isfinite;
+    bool ok = isfinite(theta) && theta >= Scalar_(0) && theta <= Scalar_(1) && isfinite(hysteresis_N) &&
+              hysteresis_N >= Scalar_(0) && isfinite(threshold_start_N[0]) && isfinite(threshold_start_N[1]) &&
+              !(cell_saturation_N != cell_saturation_N);
+    for (const auto& foot_offsets : cell_offset_N)
+      for (const Scalar_ o : foot_offsets) ok = ok && isfinite(o);
+    return ok;
+  }
+};
+
+enum class ContactEventKind : std::uint8_t { none = 0, touchdown, lift_off };
+
+/// A contact change of one foot. time_s: the time at which the load sum crossed
+/// the threshold, interpolated linearly between this and the previous frame
+/// (so it lies in [previous frame time, this frame time]).
+struct ContactEvent {
+  ContactEventKind kind = ContactEventKind::none;
+  double time_s = 0.0;
+};
+
+template <class Scalar_>
+struct ContactUpdate {
+  std::array<ContactEvent, 2> event{};       ///< per foot (foot::left, foot::right)
+  std::array<bool, 2> loaded{false, false};  ///< per foot, after this frame
+  PolicyStatus status = PolicyStatus::ok;
+};
+
+/// Contact state of both feet from their load cells.
+///
+/// Per frame and foot: M = Σ (cell − offset) over the cells not found dead;
+/// lifted → loaded when M > S + h, loaded → lifted when M < S − h. Then, if
+/// exactly one foot is loaded, each foot's S_n = ϑ·S_{n−1} + (1 − ϑ)·M; with both
+/// or no foot loaded (double support, robot carried) S is frozen, so a carried
+/// robot produces no events. Over a walk S settles between the lifted and the
+/// loaded sum of its foot.
+/// Degraded cells: a cell stuck at 0 lowers the loaded sum; S follows it down,
+/// so detection survives (the thesis' reason for the adaptive threshold). A cell
+/// stuck at saturation is excluded after saturated_frames_dead frames; until
+/// then its foot may read as loaded. Different offsets only shift M, which S
+/// absorbs; calibrate threshold_start_N with them in place.
+/// NaN/inf cell: that cell's last finite value is used (0 before any), status
+/// nonfinite_input; the state machine runs on. Invalid params: nothing loaded,
+/// no events, status invalid_config.
+template <class Scalar_>
+class FootContactDetector {
+ public:
+  using Scalar = Scalar_;
+  using Params = FootContactParams<Scalar_>;
+  using Cells = FootLoadCells<Scalar_>;
+
+  FootContactDetector() noexcept { reset(); }
+  explicit FootContactDetector(const Params& params) noexcept : params_(params), valid_(params.valid()) { reset(); }
+
+  ContactUpdate<Scalar> update(double time_s, const Cells& left, const Cells& right) noexcept {
+    ContactUpdate<Scalar> out;
+    if (!valid_) {
+      out.status = PolicyStatus::invalid_config;
+      return out;
+    }
+    if (!std::isfinite(time_s)) time_s = have_previous_ ? previous_time_s_ : 0.0;
+    const std::array<const Cells*, 2> feet{&left, &right};
+    std::array<Scalar, 2> sum{};
+    bool all_finite = true;
+    for (std::size_t f = 0; f < 2; ++f) sum[f] = load_sum(f, *feet[f], all_finite);
+    for (std::size_t f = 0; f < 2; ++f) {
+      const bool was = loaded_[f];
+      if (!was && sum[f] > threshold_[f] + params_.hysteresis_N) loaded_[f] = true;
+      if (was && sum[f] < threshold_[f] - params_.hysteresis_N) loaded_[f] = false;
+      if (loaded_[f] != was) {
+        out.event[f].kind = loaded_[f] ? ContactEventKind::touchdown : ContactEventKind::lift_off;
+        out.event[f].time_s = crossing_time(f, sum[f], time_s);
+      }
+    }
+    if (loaded_[0] != loaded_[1]) {
+      for (std::size_t f = 0; f < 2; ++f)
+        threshold_[f] = params_.theta * threshold_[f] + (Scalar(1) - params_.theta) * sum[f];
+    }
+    previous_sum_ = sum;
+    previous_time_s_ = time_s;
+    have_previous_ = true;
+    out.loaded = loaded_;
+    out.status = status_ = all_finite ? PolicyStatus::ok : PolicyStatus::nonfinite_input;
+    return out;
+  }
+
+  /// Back to the calibrated start: S = threshold_start_N, both feet lifted,
+  /// no cell dead, no previous frame.
+  void reset() noexcept {
+    threshold_ = params_.threshold_start_N;
+    loaded_ = {false, false};
+    for (auto& foot_cells : last_cell_) foot_cells.fill(Scalar(0));
+    for (auto& foot_counts : saturated_frames_) foot_counts.fill(0U);
+    previous_sum_ = {Scalar(0), Scalar(0)};
+    previous_time_s_ = 0.0;
+    have_previous_ = false;
+    status_ = PolicyStatus::ok;
+  }
+
+  [[nodiscard]] Scalar threshold(std::size_t f) const noexcept { return threshold_[f]; }
+  [[nodiscard]] bool loaded(std::size_t f) const noexcept { return loaded_[f]; }
+  /// True while cell c of foot f is excluded as stuck at saturation.
+  [[nodiscard]] bool cell_dead(std::size_t f, std::size_t c) const noexcept {
+    return saturated_frames_[f][c] > params_.saturated_frames_dead;
+  }
+  [[nodiscard]] PolicyStatus status() const noexcept { return valid_ ? status_ : PolicyStatus::invalid_config; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+
+ private:
+  Scalar load_sum(std::size_t f, const Cells& cells, bool& all_finite) noexcept {
+    Scalar sum = Scalar(0);
+    for (std::size_t c = 0; c < load_cell::count; ++c) {
+      const Scalar reading = cells.load_N[c];
+      if (std::isfinite(reading)) {
+        last_cell_[f][c] = reading;
+      } else {
+        all_finite = false;
+      }
+      const Scalar value = last_cell_[f][c];
+      auto& count = saturated_frames_[f][c];
+      count = value >= params_.cell_saturation_N ? (count <= params_.saturated_frames_dead ? count + 1U : count) : 0U;
+      if (!cell_dead(f, c)) sum += value - params_.cell_offset_N[f][c];
+    }
+    return sum;
+  }
+
+  double crossing_time(std::size_t f, Scalar sum, double time_s) const noexcept {
+    if (!have_previous_ || !(time_s > previous_time_s_)) return time_s;
+    const Scalar delta = sum - previous_sum_[f];
+    if (delta == Scalar(0)) return time_s;
+    double frac = static_cast<double>((threshold_[f] - previous_sum_[f]) / delta);
+    frac = frac < 0.0 ? 0.0 : (frac > 1.0 ? 1.0 : frac);
+    return previous_time_s_ + frac * (time_s - previous_time_s_);
+  }
+
+  Params params_{};
+  bool valid_ = true;
+  std::array<Scalar, 2> threshold_{};
+  std::array<bool, 2> loaded_{};
+  std::array<std::array<Scalar, load_cell::count>, 2> last_cell_{};
+  std::array<std::array<std::uint32_t, load_cell::count>, 2> saturated_frames_{};
+  std::array<Scalar, 2> previous_sum_{};
+  double previous_time_s_ = 0.0;
+  bool have_previous_ = false;
+  PolicyStatus status_ = PolicyStatus::ok;
+};
+
+}  // namespace legkit
