@@ -18,6 +18,9 @@ template <class... Joints> struct Chain {
 
   template <std::size_t I> using joint = std::tuple_element_t<I, std::tuple<Joints...>>;
 
+  /// The kind of each joint, in order.
+  static constexpr std::array<JointKind, n_joints> kinds{Joints::kind...};
+
   /// Index of joint I in q, or -1 for a fixed joint.
   static constexpr std::array<int, n_joints> dof_index = [] {
     std::array<int, n_joints> idx{};

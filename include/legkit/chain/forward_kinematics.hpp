@@ -32,7 +32,8 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<C
     place(j, X_parent, X);
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
     d.p_axis[i] = X.p;
-    detail::post_rotate<Joint::axis>(X.R, cos(q), S(Joint::sign) * sin(q));
+    const S c = cos(q), s = S(Joint::sign) * sin(q);
+    detail::post_rotate<Joint::axis>(X.R, c, s);
   } else if constexpr (Joint::kind == JointKind::prismatic) {
     place(j, X_parent, X);
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
@@ -42,8 +43,8 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<C
     place(j, X_parent, X);
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
     d.p_axis[i] = X.p;
-    d.cos_q[i] = cos(q);
-    d.sin_q[i] = S(Joint::sign) * sin(q);
+    d.cos_q[i] = S(cos(q));
+    d.sin_q[i] = S(S(Joint::sign) * sin(q));
     const Vec3<S> bar = detail::rotate_vector<Joint::axis>(j.bar, d.cos_q[i], d.sin_q[i]);
     X.p.noalias() += X.R * bar;  // orientation unchanged: the second axis turns back by -q
   } else {  // DH rows: the joint axis is the parent frame's z
@@ -52,7 +53,8 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<C
     d.axis[i] = X_parent.R.col(2);
     d.p_axis[i] = X_parent.p;
     X.R = X_parent.R;
-    detail::post_rotate<Axis::Z>(X.R, cos(theta), sin(theta));
+    const S c = cos(theta), s = sin(theta);
+    detail::post_rotate<Axis::Z>(X.R, c, s);
     X.p = X_parent.p + d.axis[i] * dz + X.R.col(0) * j.dh_r;
     detail::post_rotate<Axis::X>(X.R, j.dh_cos_alpha, j.dh_sin_alpha);
   }

@@ -41,7 +41,7 @@ template <class Scalar_> struct JointGeometry {
   std::array<Scalar_, 3> bar{};      ///< Parallelogram: first axis -> parallel axis, joint frame, q = 0
   Limits<Scalar_> limits{};          ///< joints with a degree of freedom
   Inertial<Scalar_> body{};          ///< the body distal to the joint, in the joint's distal frame
-  Inertial<Scalar_> bar_body{};      ///< Parallelogram: the bars, in the frame that turns with q
+  Inertial<Scalar_> bar_body{};      ///< Parallelogram only (ignored otherwise): the bars, in the frame turning with q
 };
 
 /// The numbers of a whole chain type: a base body (fixed in the base frame,

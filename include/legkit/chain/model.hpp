@@ -61,7 +61,9 @@ template <class Chain_, class Scalar_> class Model {
       j.upper = S(jg.limits.upper);
       j.mass = S(jg.body.mass);
       j.com = Vec3<Scalar_>(S(jg.body.com[0]), S(jg.body.com[1]), S(jg.body.com[2]));
-      j.bar_mass = S(jg.bar_body.mass);
+      // Only a parallelogram has bars that turn on their own.
+      const bool has_bars = Chain_::kinds[i] == JointKind::parallelogram;
+      j.bar_mass = has_bars ? S(jg.bar_body.mass) : Scalar_(0);
       j.bar_com = Vec3<Scalar_>(S(jg.bar_body.com[0]), S(jg.bar_body.com[1]), S(jg.bar_body.com[2]));
       total_mass += j.mass + j.bar_mass;
       const int k = Chain_::dof_index[i];
