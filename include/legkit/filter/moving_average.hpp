@@ -27,7 +27,9 @@ class MovingAverage {
   /// window: number of samples averaged, clamped to [1, Capacity_].
   /// Default: the full capacity.
   explicit MovingAverage(int window = Capacity_) noexcept
-      : window_(window < 1 ? 1 : (window > Capacity_ ? Capacity_ : window)) {}
+      : window_(window < 1 ? 1 : (window > Capacity_ ? Capacity_ : window)) {
+    samples_.fill(Command::Zero());  // Eigen leaves storage uninitialised; keep copies defined
+  }
 
   Command update(const Command& d) noexcept {
     if (!d.allFinite()) {
