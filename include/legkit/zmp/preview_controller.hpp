@@ -147,7 +147,12 @@ class PreviewController {
       return out;
     }
     const Scalar error_sum = state.error_sum + (out.zmp_m - window(0));
-    const Scalar feedforward = Gp_.dot(window.segment(1, horizon()));
+    // Contiguous windows (the common case) take the vectorised path; Eigen cannot
+    // vectorise a run-time inner stride.
+    const Scalar feedforward =
+        window.innerStride() == 1
+            ? Gp_.dot(Eigen::Map<const VectorX>(window.data() + 1, horizon()))
+            : Gp_.dot(window.segment(1, horizon()));
     const Scalar u = -Gi_ * error_sum - Gx_.dot(state.x) - feedforward;
     // NaN/inf anywhere in the window propagates into the dot product, so one
     // check of u covers the whole window at no extra pass.

@@ -143,7 +143,7 @@ template <FootstepRange Steps_, class Scalar_ = FootstepScalar<Steps_>>
 }
 
 /// Offline helper (allocates): the reference sampled at k·dt for k = 0 .. K−1, with
-/// K = ceil(sequenceDuration / dt) + 1 + ceil(pad_s / dt); padded samples hold the
+/// K = ceil(sequenceDuration / dt) + ceil(pad_s / dt) + 1; padded samples hold the
 /// last footstep's ZMP. Rows are samples, columns (x, y). Errors: bad_footsteps,
 /// non_positive_sample_time.
 template <FootstepRange Steps_, class Scalar_ = FootstepScalar<Steps_>>
@@ -155,8 +155,9 @@ template <FootstepRange Steps_, class Scalar_ = FootstepScalar<Steps_>>
   if (const ZmpError e = validateFootsteps(steps); e != ZmpError::none) return e;
   if (!(std::isfinite(dt_s) && dt_s > Scalar_(0))) return ZmpError::non_positive_sample_time;
   if (!(std::isfinite(pad_s) && pad_s >= Scalar_(0))) return ZmpError::bad_horizon;
-  const double k_main = std::ceil(double(sequenceDuration(steps)) / double(dt_s));
-  const double k_pad = std::ceil(double(pad_s) / double(dt_s));
+  // 1e-3 of a sample absorbs rounding of the durations (0.005f is not 0.005)
+  const double k_main = std::ceil(double(sequenceDuration(steps)) / double(dt_s) - 1e-3);
+  const double k_pad = std::ceil(double(pad_s) / double(dt_s) - 1e-3);
   if (k_main + k_pad > 1e8) return ZmpError::bad_horizon;
   const Eigen::Index K = Eigen::Index(k_main + k_pad) + 1;
   Eigen::Matrix<Scalar_, Eigen::Dynamic, 2> ref(K, 2);
