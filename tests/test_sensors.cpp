@@ -1,0 +1,322 @@
+// Properties of the sensor interpreters (sensors/*.hpp): foot contact on
+// synthetic walking load traces (tests/support/load_trace.hpp), with dead
+// cells and a carried robot; centre of pressure; fall detection on synthetic
+// IMU traces (tests/support/imu_trace.hpp); NaN/inf rules.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "legkit/sensors/center_of_pressure.hpp"
+#include "legkit/sensors/fall_detector.hpp"
+#include "legkit/sensors/foot_contact.hpp"
+#include "legkit/sensors/readings.hpp"
+#include "support/imu_trace.hpp"
+#include "support/load_trace.hpp"
+
+template class legkit::FootContactDetector<float>;
+template class legkit::FootContactDetector<double>;
+template class legkit::FallDetector<float>;
+template class legkit::FallDetector<double>;
+template struct legkit::FootContactParams<float>;
+template struct legkit::FootContactParams<double>;
+template struct legkit::FallDetectorParams<float>;
+template struct legkit::FallDetectorParams<double>;
+template struct legkit::SensorReadings<float>;
+template struct legkit::SensorReadings<double>;
+template struct legkit::CenterOfPressureParams<float>;
+template struct legkit::CenterOfPressureParams<double>;
+template legkit::CenterOfPressure<float> legkit::center_of_pressure(const legkit::FootLoadCells<float>&,
+                                                                    const legkit::CenterOfPressureParams<float>&) noexcept;
+template legkit::CenterOfPressure<double> legkit::center_of_pressure(const legkit::FootLoadCells<double>&,
+                                                                     const legkit::CenterOfPressureParams<double>&) noexcept;
+
+namespace {
+using legkit::ContactEventKind;
+using legkit::PolicyStatus;
+using legkit::test::DeadCell;
+using legkit::test::LoadTrace;
+using legkit::test::LoadTraceConfig;
+
+template <class S> legkit::FootLoadCells<S> cast_cells(const legkit::FootLoadCells<double>& c) {
+  legkit::FootLoadCells<S> out;
+  for (std::size_t i = 0; i < 4; ++i) out.load_N[i] = S(c.load_N[i]);
+  return out;
+}
+
+struct ContactScore {
+  int steps = 0, within_frame = 0, by_next_frame = 0, false_touchdowns = 0, events_while_carried = 0;
+  double rate() const { return double(within_frame) / steps; }
+  double frame_rate() const { return double(by_next_frame) / steps; }
+};
+
+/// Run the detector over a trace; carried_from/to: a time window with the robot held up.
+/// nan_every: every n-th frame one cell reads NaN or inf (0: never).
+template <class S>
+ContactScore run_contact(const LoadTraceConfig& cfg, unsigned seed, double carried_from = -1, double carried_to = -1,
+                         int nan_every = 0) {
+  LoadTrace trace(cfg, seed);
+  legkit::FootContactParams<S> params;
+  for (std::size_t f = 0; f < 2; ++f) params.threshold_start_N[f] = S(trace.calibrated_threshold(f));
+  legkit::FootContactDetector<S> detector(params);
+  struct Event { double t, frame_t; };
+  std::array<std::vector<Event>, 2> touchdowns;
+  ContactScore score;
+  std::mt19937 rng(seed + 1);
+  const int frames = static_cast<int>(trace.end_s() / cfg.frame_dt_s);
+  for (int n = 0; n < frames; ++n) {
+    const double t = n * cfg.frame_dt_s;
+    const bool carried = t >= carried_from && t < carried_to;
+    auto frame = trace.frame(t, carried);
+    bool corrupted = false;
+    if (nan_every > 0 && n % nan_every == 0) {
+      auto& cells = (rng() % 2U == 0U) ? frame.left : frame.right;
+      cells.load_N[rng() % 4U] = (n % 2 == 0) ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
+      corrupted = true;
+    }
+    const auto u = detector.update(t, cast_cells<S>(frame.left), cast_cells<S>(frame.right));
+    CHECK(u.status == (corrupted ? PolicyStatus::nonfinite_input : PolicyStatus::ok));
+    for (std::size_t f = 0; f < 2; ++f) {
+      if (u.event[f].kind == ContactEventKind::none) continue;
+      // After the first lifted frame, a carried robot must stay silent.
+      if (carried && t >= carried_from + 2 * cfg.frame_dt_s) ++score.events_while_carried;
+      if (u.event[f].kind == ContactEventKind::touchdown) touchdowns[f].push_back({u.event[f].time_s, t});
+    }
+    REQUIRE(std::isfinite(detector.threshold(0)));
+    REQUIRE(std::isfinite(detector.threshold(1)));
+  }
+  std::array<std::size_t, 2> matched{0, 0};
+  for (std::size_t i = 2; i < trace.touchdown_s.size(); ++i) {  // entries 0, 1 are the virtual steps −2, −1
+    const double td = trace.touchdown_s[i];
+    if (td >= carried_from - 0.5 && td < carried_to + 2.0) continue;  // carried, and re-adaptation after it
+    const std::size_t f = LoadTrace::foot_of(i);
+    ++score.steps;
+    const auto& ev = touchdowns[f];
+    const auto it = std::lower_bound(ev.begin(), ev.end(), td - 0.1, [](const Event& e, double x) { return e.t < x; });
+    bool hit = false, frame_hit = false;
+    for (auto j = it; j != ev.end() && j->t < td + 0.1; ++j) {
+      hit = hit || std::abs(j->t - td) <= cfg.frame_dt_s;
+      frame_hit = frame_hit || (j->frame_t >= td && j->frame_t < td + 2 * cfg.frame_dt_s);
+    }
+    score.within_frame += hit ? 1 : 0;
+    score.by_next_frame += frame_hit ? 1 : 0;
+    matched[f] += hit ? 1U : 0U;
+  }
+  score.false_touchdowns = static_cast<int>(touchdowns[0].size() + touchdowns[1].size()) -
+                           static_cast<int>(matched[0] + matched[1]);
+  return score;
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("foot contact: >= 99% of 1e4 touchdowns within one frame on a noisy walk with cell offsets", S, float,
+                   double) {
+  LoadTraceConfig cfg;
+  const auto score = run_contact<S>(cfg, 61);
+  MESSAGE(score.steps << " touchdowns: " << 100.0 * score.rate() << "% with |t_event - t_true| <= 1 frame, "
+                      << 100.0 * score.frame_rate() << "% reported in the first or second frame after it; "
+                      << score.false_touchdowns << " spurious touchdowns");
+  CHECK(score.steps >= 9990);
+  CHECK(score.rate() >= 0.99);
+  CHECK(score.frame_rate() >= 0.99);
+  CHECK(score.false_touchdowns <= score.steps / 100);
+}
+
+TEST_CASE_TEMPLATE("foot contact: >= 95% with one dead cell in each foot (stuck at 0 or saturated)", S, float, double) {
+  for (const DeadCell kind : {DeadCell::stuck_zero, DeadCell::stuck_saturated}) {
+    ContactScore total;
+    for (std::size_t c = 0; c < 4; ++c) {  // every cell position once, 2500 steps each
+      LoadTraceConfig cfg;
+      cfg.steps = 2500;
+      cfg.dead = {kind, kind};
+      cfg.dead_cell = {c, 3 - c};
+      const auto s = run_contact<S>(cfg, 62 + unsigned(c));
+      total.steps += s.steps;
+      total.within_frame += s.within_frame;
+      total.by_next_frame += s.by_next_frame;
+      total.false_touchdowns += s.false_touchdowns;
+    }
+    MESSAGE(std::string(kind == DeadCell::stuck_zero ? "stuck at 0" : "saturated") << ": " << total.steps << " touchdowns, "
+            << 100.0 * total.rate() << "% within one frame, " << total.false_touchdowns << " spurious");
+    CHECK(total.rate() >= 0.95);
+    CHECK(total.false_touchdowns <= total.steps / 20);
+  }
+}
+
+TEST_CASE_TEMPLATE("foot contact: no events while the robot is carried (both feet unloaded)", S, float, double) {
+  LoadTraceConfig cfg;
+  cfg.steps = 1200;
+  SUBCASE("lifted in the middle of a walk, for 60 s, then put down") {
+    const auto score = run_contact<S>(cfg, 63, 100.0, 160.0);
+    MESSAGE("events while carried: " << score.events_while_carried << "; after: " << 100.0 * score.rate() << "%");
+    CHECK(score.events_while_carried == 0);
+    CHECK(score.rate() >= 0.99);
+  }
+  SUBCASE("carried from the start: no event at all, threshold frozen") {
+    LoadTrace trace(cfg, 64);
+    legkit::FootContactParams<S> params;
+    for (std::size_t f = 0; f < 2; ++f) params.threshold_start_N[f] = S(trace.calibrated_threshold(f));
+    legkit::FootContactDetector<S> detector(params);
+    int events = 0;
+    for (int n = 0; n < 20000; ++n) {
+      const auto frame = trace.frame(n * 0.01, true);
+      const auto u = detector.update(n * 0.01, cast_cells<S>(frame.left), cast_cells<S>(frame.right));
+      events += (u.event[0].kind != ContactEventKind::none) + (u.event[1].kind != ContactEventKind::none);
+    }
+    CHECK(events == 0);
+    CHECK(detector.threshold(0) == params.threshold_start_N[0]);
+    CHECK(detector.threshold(1) == params.threshold_start_N[1]);
+  }
+}
+
+TEST_CASE_TEMPLATE("foot contact: NaN/inf cells hold that cell and are reported", S, float, double) {
+  LoadTraceConfig cfg;
+  cfg.steps = 2000;
+  const auto score = run_contact<S>(cfg, 65, -1, -1, 17);
+  MESSAGE("one NaN/inf cell every 17 frames: " << 100.0 * score.rate() << "% within one frame");
+  CHECK(score.rate() >= 0.99);
+  legkit::FootContactParams<S> bad;
+  bad.theta = S(1.5);
+  legkit::FootContactDetector<S> detector(bad);
+  const auto u = detector.update(0.0, {}, {});
+  CHECK(u.status == PolicyStatus::invalid_config);
+  CHECK_FALSE(u.loaded[0]);
+}
+
+TEST_CASE_TEMPLATE("foot contact: reset() returns to the calibrated start", S, float, double) {
+  LoadTraceConfig cfg;
+  cfg.steps = 200;
+  LoadTrace trace(cfg, 66);
+  legkit::FootContactParams<S> params;
+  legkit::FootContactDetector<S> used(params), fresh(params);
+  for (int n = 0; n < 3000; ++n) {
+    const auto f = trace.frame(n * 0.01);
+    used.update(n * 0.01, cast_cells<S>(f.left), cast_cells<S>(f.right));
+  }
+  used.reset();
+  for (int n = 0; n < 3000; ++n) {
+    const auto f = trace.frame(n * 0.01);
+    const auto a = used.update(n * 0.01, cast_cells<S>(f.left), cast_cells<S>(f.right));
+    const auto b = fresh.update(n * 0.01, cast_cells<S>(f.left), cast_cells<S>(f.right));
+    CHECK(a.loaded == b.loaded);
+    CHECK(a.event[0].kind == b.event[0].kind);
+  }
+}
+
+TEST_CASE_TEMPLATE("centre of pressure: weighted mean of the cell positions, inside the cells' hull", S, float, double) {
+  const S tol = std::is_same_v<S, float> ? S(1e-6) : S(1e-14);
+  legkit::CenterOfPressureParams<S> params;
+  const auto& p = params.layout.p_Foot_cell_m;
+  legkit::FootLoadCells<S> equal{{S(5), S(5), S(5), S(5)}};
+  CHECK(legkit::center_of_pressure(equal, params).p_Foot_cop_m.norm() <= tol);
+  legkit::FootLoadCells<S> one{{S(0), S(0), S(7), S(0)}};
+  CHECK((legkit::center_of_pressure(one, params).p_Foot_cop_m - p[legkit::load_cell::front_left]).norm() <= tol);
+  std::mt19937 rng(67);
+  std::uniform_real_distribution<double> load(-2.0, 20.0), off(-1.0, 2.0);
+  for (int k = 0; k < 10000; ++k) {
+    legkit::FootLoadCells<S> cells;
+    for (auto& l : cells.load_N) l = S(load(rng));
+    for (auto& o : params.cell_offset_N) o = S(off(rng));
+    const auto cop = legkit::center_of_pressure(cells, params);
+    Eigen::Matrix<double, 2, 1> m = Eigen::Matrix<double, 2, 1>::Zero();
+    double total = 0.0;
+    for (std::size_t c = 0; c < 4; ++c) {
+      const double w = std::max(0.0, double(cells.load_N[c]) - double(params.cell_offset_N[c]));
+      total += w;
+      m += w * p[c].template cast<double>();
+    }
+    CHECK(cop.valid == (total >= double(params.min_total_load_N)));
+    if (!cop.valid) continue;
+    CHECK((cop.p_Foot_cop_m.template cast<double>() - m / total).norm() <= 10 * double(tol));
+    CHECK(std::abs(cop.p_Foot_cop_m.x()) <= S(0.05) + tol);
+    CHECK(std::abs(cop.p_Foot_cop_m.y()) <= S(0.03) + tol);
+  }
+  params.cell_offset_N = {};
+  legkit::FootLoadCells<S> broken{{std::numeric_limits<S>::quiet_NaN(), S(4), S(4), S(0)}};
+  const auto cop = legkit::center_of_pressure(broken, params);
+  CHECK(cop.status == PolicyStatus::nonfinite_input);
+  CHECK(cop.valid);
+  CHECK(cop.p_Foot_cop_m.allFinite());
+  CHECK_FALSE(legkit::center_of_pressure(legkit::FootLoadCells<S>{{S(0.1), S(0.1), S(0.1), S(0.1)}}, params).valid);
+}
+
+TEST_CASE_TEMPLATE("lateral load difference d = (p_bl + p_fl) - (p_br + p_fr)", S, float, double) {
+  const legkit::FootLoadCells<S> cells{{S(1), S(2), S(4), S(8)}};  // bl, br, fl, fr
+  CHECK(legkit::lateral_load_difference(cells).d_N == S(-5));
+  CHECK(legkit::lateral_load_difference(cells, {S(1), S(0), S(0), S(0)}).d_N == S(-6));
+  const legkit::FootLoadCells<S> bad{{S(1), std::numeric_limits<S>::infinity(), S(4), S(8)}};
+  const auto r = legkit::lateral_load_difference(bad);
+  CHECK(r.d_N == S(0));
+  CHECK(r.status == PolicyStatus::nonfinite_input);
+}
+
+TEST_CASE_TEMPLATE("fall detection: each synthetic fall triggers once, in its direction; walking never", S, float,
+                   double) {
+  using legkit::FallDirection;
+  legkit::test::ImuTrace trace(68);
+  const FallDirection order[] = {FallDirection::forward, FallDirection::left, FallDirection::backward,
+                                 FallDirection::right, FallDirection::forward};
+  trace.walk(5.0);
+  for (const FallDirection d : order) {
+    trace.fall(d);
+    trace.walk(5.0);
+  }
+  legkit::FallDetector<S> detector;
+  std::vector<FallDirection> seen;
+  for (const auto& f : trace.frames) {
+    legkit::ImuReading<S> imu;
+    imu.roll_rad = S(f.imu.roll_rad);
+    imu.pitch_rad = S(f.imu.pitch_rad);
+    imu.gyro_rad_s = f.imu.gyro_rad_s.cast<S>();
+    const auto u = detector.update(f.t_s, imu);
+    if (u.fall_started) seen.push_back(u.direction);
+  }
+  REQUIRE(seen.size() == std::size(order));
+  for (std::size_t i = 0; i < seen.size(); ++i) CHECK(seen[i] == order[i]);
+
+  legkit::test::ImuTrace walk(69);
+  walk.walk(2500.0);  // the length of 1e4 steps at 4 steps/s
+  legkit::FallDetector<S> quiet;
+  int falls = 0;
+  double max_roll = 0.0;
+  for (const auto& f : walk.frames) {
+    legkit::ImuReading<S> imu;
+    imu.roll_rad = S(f.imu.roll_rad);
+    imu.pitch_rad = S(f.imu.pitch_rad);
+    imu.gyro_rad_s = f.imu.gyro_rad_s.cast<S>();
+    falls += quiet.update(f.t_s, imu).fall_started ? 1 : 0;
+    max_roll = std::max(max_roll, std::abs(f.imu.roll_rad));
+  }
+  MESSAGE("2500 s of walking sway (max |roll| " << max_roll << " rad): " << falls << " falls");
+  CHECK(falls == 0);
+}
+
+TEST_CASE_TEMPLATE("fall detection: NaN/inf hold the state; invalid params; accelerometer tilt", S, float, double) {
+  legkit::FallDetector<S> detector;
+  legkit::ImuReading<S> imu;
+  imu.pitch_rad = S(0.7);
+  CHECK(detector.update(0.0, imu).fall_started);
+  imu.pitch_rad = std::numeric_limits<S>::quiet_NaN();
+  const auto held = detector.update(0.01, imu);
+  CHECK(held.status == PolicyStatus::nonfinite_input);
+  CHECK(held.falling);
+  CHECK_FALSE(held.fall_started);
+  imu.pitch_rad = S(0);
+  imu.gyro_rad_s.x() = std::numeric_limits<S>::infinity();
+  CHECK(detector.update(0.02, imu).falling);  // still held: not re-armed by a bad reading
+  imu.gyro_rad_s.setZero();
+  CHECK_FALSE(detector.update(0.03, imu).falling);  // upright again: re-armed
+  legkit::FallDetectorParams<S> bad;
+  bad.tilt_recover_rad = S(1);
+  CHECK(legkit::FallDetector<S>(bad).update(0.0, imu).status == PolicyStatus::invalid_config);
+  // Accelerometer at rest, torso rolled by r and pitched by p: f = (−g sin p, g cos p sin r, g cos p cos r).
+  const double r = 0.3, p = -0.2, g = 9.81;
+  const Eigen::Matrix<S, 3, 1> f(S(-g * std::sin(p)), S(g * std::cos(p) * std::sin(r)), S(g * std::cos(p) * std::cos(r)));
+  const auto tilt = legkit::tilt_from_accelerometer(f);
+  CHECK(std::abs(double(tilt(0)) - r) < 1e-6);
+  CHECK(std::abs(double(tilt(1)) - p) < 1e-6);
+  CHECK(legkit::tilt_from_accelerometer(Eigen::Matrix<S, 3, 1>(Eigen::Matrix<S, 3, 1>::Zero())).isZero());
+}
