@@ -41,11 +41,15 @@ class RayLimiter {
                    limits_.sideways_max_m_s, limits_.turn_max_rad_s);
   }
 
-  /// The shape function: 1 on the boundary (NaN-free for finite c; +inf if
-  /// c/max overflows; 0 for invalid limits).
+  /// The shape function: 1 on the boundary, < 1 inside. Always finite: the
+  /// largest finite value for a NaN/inf c or one whose shape overflows; 0 for
+  /// invalid limits.
   [[nodiscard]] Scalar shape(const Command& c) const noexcept {
+    constexpr Scalar largest = std::numeric_limits<Scalar>::max();
     if (!valid_) return Scalar(0);
-    return gauge(c.cwiseQuotient(maxima_for(c)));
+    if (!c.allFinite()) return largest;
+    const Scalar g = gauge(c.cwiseQuotient(maxima_for(c)));
+    return g < largest ? g : largest;
   }
 
   [[nodiscard]] LimitedCommand<Scalar> limit(const Command& c) const noexcept {
