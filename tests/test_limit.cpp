@@ -173,6 +173,7 @@ TEST_CASE_TEMPLATE("limiters: NaN/inf give the zero command, huge commands stay 
     const auto r = limiter.limit(bad);
     CHECK(r.command == C::Zero());
     CHECK(r.status == PolicyStatus::nonfinite_input);
+    CHECK(limiter.shape(bad) == std::numeric_limits<S>::max());  // finite, "far outside"
   }
   const S big = std::numeric_limits<S>::max();
   for (const C& huge : {C(big, big, -big), C(-big, 0, big / 2), C(big, S(1e-3), 0)}) {
