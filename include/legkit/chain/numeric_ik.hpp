@@ -34,6 +34,9 @@ template <class Scalar_> struct IkOptions {
   Scalar_ tolerance_rotation = Scalar_(1e-6);  ///< rad
   Scalar_ damping = Scalar_(1e-4);             ///< initial LM damping λ (squared units of e)
   Scalar_ max_step = Scalar_(0.5);             ///< rad (or m) per joint per iteration
+  /// Further attempts from deterministic spread seeds when the first one ends
+  /// in a local minimum (e.g. against a joint limit); the best result wins.
+  int restarts = 4;
 };
 
 /// Invariant: q is finite and inside the model's limits whatever the status.
@@ -63,7 +66,7 @@ StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& 
   const auto one = [&](const auto& task) {
     using T = std::remove_cvref_t<decltype(task)>;
     Mat<S, T::rows, 1> e_t;
-    Mat<S, T::rows, M::dof> J_t;
+    Mat<S, T::rows, M::dof> J_t = Mat<S, T::rows, M::dof>::Zero();
     const TaskError<S> err = task.evaluate(model, data, e_t, J_t);
     e.template segment<T::rows>(row) = e_t;
     Jac.template middleRows<T::rows>(row) = J_t;
@@ -78,13 +81,14 @@ StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& 
 
 }  // namespace detail
 
-/// Solves for q such that every task reaches its target, starting from q_seed.
-/// Never allocates, never throws; see IkStatus for the outcomes.
-template <class Chain_, class Scalar_, class DerivedQ, class... Tasks>
-IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
-                                        Data<Chain_, Scalar_>& data,
-                                        const Eigen::MatrixBase<DerivedQ>& q_seed,
-                                        const IkOptions<Scalar_>& options, const Tasks&... tasks) {
+namespace detail {
+
+/// One LM descent from q_seed (see solve_ik).
+template <class Chain_, class Scalar_, class... Tasks>
+IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model,
+                                             Data<Chain_, Scalar_>& data,
+                                             const Vec<Scalar_, Chain_::dof>& q_seed,
+                                             const IkOptions<Scalar_>& options, const Tasks&... tasks) {
   using S = Scalar_;
   constexpr int N = Chain_::dof;
   constexpr int R = (Tasks::rows + ... + 0);
@@ -170,9 +174,45 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
   if (result.status == IkStatus::no_convergence && converged(err)) result.status = IkStatus::converged;
   result.position_error = err.position;
   result.rotation_error = err.rotation;
-  // Leave data at the returned configuration.
-  forward_kinematics(model, data, result.q);
   return result;
+}
+
+/// The k-th spread seed: a golden-ratio sequence per joint inside the limits.
+template <class Chain_, class S> Vec<S, Chain_::dof> spread_seed(const Model<Chain_, S>& model, int k) {
+  Vec<S, Chain_::dof> q;
+  for (int j = 0; j < Chain_::dof; ++j) {
+    const double a = 0.6180339887498949 * (k + 1) + 0.7548776662466927 * (j + 1) * (k + 1);
+    const double frac = a - static_cast<double>(static_cast<long long>(a));
+    q(j) = model.q_lower(j) + S(frac) * (model.q_upper(j) - model.q_lower(j));
+  }
+  return q;
+}
+
+}  // namespace detail
+
+/// Solves for q such that every task reaches its target, starting from q_seed
+/// (then from options.restarts spread seeds if that descent gets stuck).
+/// Never allocates, never throws; see IkStatus for the outcomes. data is left
+/// at the returned configuration.
+template <class Chain_, class Scalar_, class DerivedQ, class... Tasks>
+IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
+                                        Data<Chain_, Scalar_>& data,
+                                        const Eigen::MatrixBase<DerivedQ>& q_seed,
+                                        const IkOptions<Scalar_>& options, const Tasks&... tasks) {
+  const Vec<Scalar_, Chain_::dof> seed = q_seed;
+  IkResult<Scalar_, Chain_::dof> best = detail::solve_ik_once(model, data, seed, options, tasks...);
+  int iterations = best.iterations;
+  for (int k = 0; k < options.restarts && best.status != IkStatus::converged &&
+                  best.status != IkStatus::invalid_input; ++k) {
+    IkResult<Scalar_, Chain_::dof> r =
+        detail::solve_ik_once(model, data, detail::spread_seed(model, k), options, tasks...);
+    iterations += r.iterations;
+    const auto score = [](const IkResult<Scalar_, Chain_::dof>& x) { return x.position_error + x.rotation_error; };
+    if (r.status == IkStatus::converged || score(r) < score(best)) best = r;
+  }
+  best.iterations = iterations;
+  forward_kinematics(model, data, best.q);
+  return best;
 }
 
 }  // namespace legkit

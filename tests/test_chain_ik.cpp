@@ -1,0 +1,157 @@
+// Damped-least-squares numeric IK (thesis §5.2, erratum corrected): reachable
+// targets converge, unreachable ones report failure, the output is always
+// finite and inside the limits; stacked tasks; bad input.
+#include "support/chains.hpp"
+
+#include "legkit/chain/numeric_ik.hpp"
+
+#include <doctest/doctest.h>
+
+using namespace legkit;
+using namespace legkit::testing;
+
+namespace {
+
+template <class Chain_>
+void check_reachable(const ChainGeometry<Chain_, double>& g, const Vec<double, Chain_::dof>& seed,
+                     int samples, double required_rate) {
+  const Model<Chain_, double> model(g);
+  Data<Chain_, double> data;
+  std::mt19937 rng(2026);
+  int converged = 0, iterations = 0, worst_iterations = 0;
+  for (int n = 0; n < samples; ++n) {
+    PoseTask<double> task;
+    task.X_target = forward_kinematics(model, data, random_configuration(model, rng));
+    const auto r = solve_ik(model, data, seed, IkOptions<double>{}, task);
+    REQUIRE(detail::all_finite(r.q));
+    REQUIRE(model.within_limits(r.q));
+    if (r.ok()) {
+      ++converged;
+      // Converged means the FK of the answer really is at the target.
+      const Pose<double> X = forward_kinematics(model, data, r.q);
+      CHECK((X.p - task.X_target.p).norm() <= 1e-6);
+      CHECK(rotation_error(task.X_target.R, X.R).norm() <= 1e-6);
+    }
+    iterations += r.iterations;
+    worst_iterations = std::max(worst_iterations, r.iterations);
+  }
+  const double rate = double(converged) / samples;
+  INFO("converged " << converged << " of " << samples << " (" << 100 * rate << " %), mean iterations "
+                    << double(iterations) / samples << ", worst " << worst_iterations);
+  CHECK(rate >= required_rate);
+}
+
+template <class Chain_>
+void check_unreachable(const ChainGeometry<Chain_, double>& g, const Vec<double, Chain_::dof>& seed, int samples) {
+  const Model<Chain_, double> model(g);
+  Data<Chain_, double> data;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int failed = 0;
+  for (int n = 0; n < samples; ++n) {
+    // Targets 0.6 to 1.0 m from the base: beyond every leg's reach.
+    Vec3<double> dir(u(rng), u(rng), u(rng));
+    dir.normalize();
+    PoseTask<double> task;
+    task.X_target.p = dir * (0.6 + 0.4 * (u(rng) + 1) / 2);
+    const auto r = solve_ik(model, data, seed, IkOptions<double>{}, task);
+    REQUIRE(detail::all_finite(r.q));
+    REQUIRE(model.within_limits(r.q));
+    REQUIRE(detail::is_finite(r.position_error));
+    failed += r.status != IkStatus::converged;
+  }
+  CHECK(failed == samples);
+}
+
+}  // namespace
+
+TEST_CASE("Numeric IK: 10^4 reachable FUmanoid sole poses from the nominal stance converge (>= 99.9 %)") {
+  check_reachable(fumanoid::leg_geometry<double>(fumanoid::Side::left), fumanoid::nominal_stance<double>(), 10000, 0.999);
+}
+
+TEST_CASE("Numeric IK: reachable poses of the standard 6-DoF leg converge (>= 99.9 %)") {
+  Vec<double, 6> seed;
+  seed << 0, 0, -0.4, 0.8, -0.4, 0;
+  check_reachable(six_dof_leg_geometry(), seed, 10000, 0.999);
+}
+
+TEST_CASE("Numeric IK: 10^4 unreachable targets all fail, finite and inside the limits") {
+  check_unreachable(fumanoid::leg_geometry<double>(fumanoid::Side::right), fumanoid::nominal_stance<double>(), 10000);
+  Vec<double, 6> seed;
+  seed << 0, 0, -0.4, 0.8, -0.4, 0;
+  check_unreachable(six_dof_leg_geometry(), seed, 2000);
+}
+
+TEST_CASE_TEMPLATE("Numeric IK: NaN or infinite seed or target is invalid input, output stays safe", S, float, double) {
+  const Model<fumanoid::LegChain, S> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  Data<fumanoid::LegChain, S> data;
+  const auto seed = fumanoid::nominal_stance<S>();
+  for (S bad : {std::numeric_limits<S>::quiet_NaN(), std::numeric_limits<S>::infinity()}) {
+    PoseTask<S> task;
+    task.X_target = forward_kinematics(model, data, seed);
+    task.X_target.p.y() = bad;
+    auto r = solve_ik(model, data, seed, IkOptions<S>{}, task);
+    CHECK(r.status == IkStatus::invalid_input);
+    CHECK(detail::all_finite(r.q));
+    CHECK(model.within_limits(r.q));
+    auto bad_seed = seed;
+    bad_seed(fumanoid::HIP_ROLL) = bad;
+    task.X_target = forward_kinematics(model, data, seed);
+    r = solve_ik(model, data, bad_seed, IkOptions<S>{}, task);
+    CHECK(r.status == IkStatus::invalid_input);
+    CHECK(detail::all_finite(r.q));
+    CHECK(model.within_limits(r.q));
+  }
+}
+
+TEST_CASE_TEMPLATE("Numeric IK with stacked tasks: sole pose and CoM together", S, float, double) {
+  // A leg whose base carries the rest of the robot: move the CoM over the
+  // sole while the sole stays put (what a support leg does when swaying).
+  auto g = fumanoid::leg_geometry<double>(fumanoid::Side::left);
+  g.base = {3.6, {0.0, -0.05, 0.12}};  // upper body and the other leg, lumped (assumed)
+  const Model<fumanoid::LegChain, S> model(g);
+  Data<fumanoid::LegChain, S> data;
+  const auto q0 = fumanoid::nominal_stance<S>();
+  PoseTask<S> foot;
+  foot.X_target = forward_kinematics(model, data, q0);
+  const Vec3<S> c0 = center_of_mass(model, data);
+  ComTask<S> com;
+  com.p_target = c0 + Vec3<S>(S(0), S(0.02), S(-0.01));
+  IkOptions<S> options;
+  if constexpr (std::is_same_v<S, float>) {
+    options.tolerance_position = S(2e-5);
+    options.tolerance_rotation = S(1e-4);
+  }
+  options.max_iterations = 200;
+  // The CoM is given in the base frame: the foot task keeps the sole, the
+  // base (torso) cannot move, so only a compatible CoM target is reachable:
+  // take one produced by a known configuration.
+  auto q1 = q0;
+  q1(fumanoid::HIP_ROLL) = S(0.1);
+  q1(fumanoid::FOOT_ROLL) = S(-0.1);
+  q1(fumanoid::KNEE_TOP) = S(-0.6);
+  forward_kinematics(model, data, q1);
+  foot.X_target = data.X_BaseTip();
+  com.p_target = center_of_mass(model, data);
+  const auto r = solve_ik(model, data, q0, options, foot, com);
+  INFO(to_string(r.status) << " after " << r.iterations << " iterations, errors " << r.position_error << " m, "
+                           << r.rotation_error << " rad");
+  CHECK(r.ok());
+  forward_kinematics(model, data, r.q);
+  CHECK(static_cast<double>((center_of_mass(model, data) - com.p_target).norm()) <= static_cast<double>(options.tolerance_position));
+}
+
+TEST_CASE("Numeric IK respects tight joint limits and reports when they hold it back") {
+  auto g = fumanoid::leg_geometry<double>(fumanoid::Side::left);
+  g.joints[0].limits = {-0.1, 0.1};  // HIP_YAW nearly locked
+  const Model<fumanoid::LegChain, double> model(g);
+  Data<fumanoid::LegChain, double> data;
+  auto q = fumanoid::nominal_stance<double>();
+  q(fumanoid::HIP_YAW) = 0.5;  // outside the new limits: FK is still defined
+  PoseTask<double> task;
+  task.X_target = forward_kinematics(model, data, q);
+  const auto r = solve_ik(model, data, fumanoid::nominal_stance<double>(), IkOptions<double>{}, task);
+  CHECK(r.status != IkStatus::converged);
+  CHECK(model.within_limits(r.q));
+  CHECK(r.q(fumanoid::HIP_YAW) == doctest::Approx(0.1));
+}

@@ -1,0 +1,93 @@
+// Real time: FK, Jacobians, CoM, CoM Jacobian and numeric IK do not touch the
+// heap. Two independent witnesses: a counting global operator new, and
+// Eigen's EIGEN_RUNTIME_NO_MALLOC check (routed to a counter here, since
+// eigen_assert is compiled out in release builds).
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+// The replacement pair below is malloc/free based on purpose.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+std::atomic<long> g_new_calls{0};
+std::atomic<long> g_eigen_mallocs{0};
+}  // namespace
+
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x) \
+  do {                  \
+    if (!(x)) ++g_eigen_mallocs; \
+  } while (false)
+
+#include "support/chains.hpp"
+
+#include "legkit/chain/biped.hpp"
+#include "legkit/chain/numeric_ik.hpp"
+
+#include <doctest/doctest.h>
+
+void* operator new(std::size_t n) {
+  ++g_new_calls;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace legkit;
+using namespace legkit::testing;
+
+TEST_CASE_TEMPLATE("No heap allocation in FK, Jacobians, CoM, CoM Jacobian, numeric IK", S, float, double) {
+  const Model<fumanoid::LegChain, S> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  const auto robot = fumanoid::make_robot<S>();
+  Data<fumanoid::LegChain, S> data;
+  BipedData<fumanoid::LegChain, S> bdata;
+  std::mt19937 rng(5);
+  std::array<Vec<S, 7>, 16> qs;
+  for (auto& q : qs) q = random_configuration(model, rng);
+  const auto q0 = fumanoid::nominal_stance<S>();
+  Mat<S, 6, 7> J;
+  Mat<S, 3, 7> Jc, Jl, Jr;
+  PoseTask<S> pose;
+  ComTask<S> com;
+  IkOptions<S> options;
+  S sink(0);
+
+  const long new_before = g_new_calls.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (const auto& q : qs) {
+    sink += forward_kinematics(model, data, q).p.sum();
+    jacobian(model, data, q, J);
+    sink += J.sum();
+    sink += com_jacobian(model, data, q, Jc).sum();
+    pose.X_target = data.X_BaseTip();
+    com.p_target = data.p_com;
+    const auto r = solve_ik(model, data, q0, options, pose);
+    const auto r2 = solve_ik(model, data, q0, options, pose, com);
+    sink += r.q.sum() + r2.q.sum();
+    sink += center_of_mass(robot, bdata, q, q0).sum();
+    com_jacobian(robot, bdata, Jl, Jr);
+    sink += Jl.sum() + Jr.sum();
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  const long new_calls = g_new_calls.load() - new_before;
+  INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
+  CHECK(new_calls == 0);
+  CHECK(g_eigen_mallocs.load() == 0);
+  CHECK(std::isfinite(static_cast<double>(sink)));
+}
+
+TEST_CASE("The witnesses work: a dynamic Eigen matrix and a std::vector are counted") {
+  const long eigen_before = g_eigen_mallocs.load();
+  const long new_before = g_new_calls.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  Eigen::MatrixXd m(8, 8);
+  Eigen::internal::set_is_malloc_allowed(true);
+  m.setZero();
+  std::vector<int> v(10);
+  CHECK(g_eigen_mallocs.load() > eigen_before);
+  CHECK(g_new_calls.load() > new_before);
+  g_eigen_mallocs = eigen_before;
+  CHECK(v.size() + static_cast<std::size_t>(m.size()) == 74);
+}
