@@ -1,0 +1,61 @@
+#include "robots.hpp"
+
+#include <stdexcept>
+
+namespace legkit::sim {
+
+RobotDescription fumanoid_description(const fumanoid::RobotGeometry<double>& geometry,
+                                      const FumanoidModelOptions& options) {
+  RobotDescription r;
+  r.name = "fumanoid";
+  r.mjcf = fumanoid_mjcf(geometry, options);
+  const auto names = fumanoid_joint_names();
+  r.joints.assign(names.begin(), names.end());
+  r.torso_body = "torso";
+  r.foot_bodies = {"l_sole_link", "r_sole_link"};  // the sole frame: origin on the sole (readings.hpp foot frame)
+  for (std::size_t c = 0; c < 4; ++c) {
+    r.load_cell_sensors[0][c] = std::string("l_load_") + load_cell_suffix[c];
+    r.load_cell_sensors[1][c] = std::string("r_load_") + load_cell_suffix[c];
+  }
+  r.gyro_sensor = "imu_gyro";
+  r.accel_sensor = "imu_accel";
+  r.command_resolution_rad = options.leg_servo.resolution_rad;
+  return r;
+}
+
+std::array<std::string, op3_dof> op3_joint_names() {
+  return {"l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ank_pitch", "l_ank_roll",
+          "r_hip_yaw", "r_hip_roll", "r_hip_pitch", "r_knee", "r_ank_pitch", "r_ank_roll",
+          "l_sho_pitch", "l_sho_roll", "l_el", "r_sho_pitch", "r_sho_roll", "r_el",
+          "head_pan", "head_tilt"};
+}
+
+namespace {
+void insert_after(std::string& doc, const std::string& tag, const std::string& text) {
+  const auto at = doc.find(tag);
+  if (at == std::string::npos) throw std::runtime_error("legkit_sim: OP3 model has no " + tag);
+  doc.insert(at + tag.size(), "\n" + text);
+}
+}  // namespace
+
+RobotDescription op3_description(const WorldOptions& world) {
+  RobotDescription r;
+  r.name = "op3";
+  std::string doc = op3_nomesh_xml();
+  // 500 Hz (MuJoCo's default step, kept explicit), standard gravity.
+  insert_after(doc, "<mujoco model=\"robotis_op3\">",
+               "  <option timestep=\"0.002\" gravity=\"0 0 -9.80665\" integrator=\"Euler\"/>");
+  insert_after(doc, "<asset>", world_asset_mjcf());
+  insert_after(doc, "<worldbody>", world_body_mjcf(world));
+  r.mjcf = std::move(doc);
+  const auto names = op3_joint_names();
+  r.joints.assign(names.begin(), names.end());
+  r.torso_body = "body_link";
+  r.foot_bodies = {"l_ank_roll_link", "r_ank_roll_link"};
+  // The sole below the ankle roll axis: foot box at z −0.0265, 4 mm half height.
+  r.p_Foot_sole = {Eigen::Vector3d(0.0, 0.0, -0.0305), Eigen::Vector3d(0.0, 0.0, -0.0305)};
+  r.command_resolution_rad = dynamixel_p2_resolution_rad;  // XM430, Protocol 2.0
+  return r;
+}
+
+}  // namespace legkit::sim

@@ -1,0 +1,54 @@
+// Dynamixel position-servo model for the simulation (thesis §4.1, Table 4.1):
+// stall torque, no-load speed, P gain from the compliance slope, command
+// quantisation. Part of the MuJoCo harness (examples/mujoco), not the library.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace legkit::sim {
+
+/// One servo type. The servo is modelled as a DC motor behind a P position
+/// loop: torque = clamp(kp·(target − q), ±stall) − damping·q̇ with
+/// damping = stall / no_load_speed, so the torque envelope is the motor's
+/// line τ = τ_stall·(1 − ω/ω_0): the joint reaches ω_0 unloaded and no more.
+/// In MJCF: a <position> actuator (kp, forcerange ±stall) plus joint damping.
+struct ServoParams {
+  double stall_torque_Nm;     ///< thesis Table 4.1
+  double no_load_speed_rad_s; ///< thesis Table 4.1
+  double compliance_slope_rad;///< error at which the P loop saturates (kp = stall / slope)
+  double armature_kg_m2;      ///< reflected rotor inertia
+  double frictionloss_Nm;     ///< gearbox dry friction
+  double resolution_rad;      ///< command quantum
+
+  [[nodiscard]] double kp_Nm_rad() const noexcept { return stall_torque_Nm / compliance_slope_rad; }
+  [[nodiscard]] double damping_Nms_rad() const noexcept { return stall_torque_Nm / no_load_speed_rad_s; }
+};
+
+/// Dynamixel Protocol 1.0 resolution: 1024 positions over 300° (thesis §4.1).
+inline constexpr double dynamixel_p1_resolution_rad = 300.0 / 1024.0 * std::numbers::pi / 180.0;
+/// Dynamixel Protocol 2.0 (X series, the OP3's XM430): 4096 positions per turn.
+inline constexpr double dynamixel_p2_resolution_rad = 2.0 * std::numbers::pi / 4096.0;
+/// RX series factory compliance slope, 32 steps (RX-28/RX-64 manuals v1.10, thesis refs [40, 41]).
+inline constexpr double rx_compliance_slope_rad = 32.0 * dynamixel_p1_resolution_rad;
+
+/// RX-64 (legs). Torque and speed: midpoints of thesis Table 4.1
+/// (5.0–7.5 N·m, 5.5–6.6 rad/s over 12–18.5 V). Armature: assumed, order of
+/// a small coreless rotor (~9e-8 kg·m²) times the 1:200 gear ratio squared.
+/// Friction loss: assumed.
+constexpr ServoParams rx64() noexcept {
+  return {6.25, 6.05, rx_compliance_slope_rad, 3.5e-3, 0.03, dynamixel_p1_resolution_rad};
+}
+
+/// RX-28 (arms, head). Midpoints of thesis Table 4.1 (2.8–3.7 N·m,
+/// 6.2–8.3 rad/s); armature assumed as for rx64() with a smaller rotor (1:193).
+constexpr ServoParams rx28() noexcept {
+  return {3.25, 7.25, rx_compliance_slope_rad, 1.5e-3, 0.02, dynamixel_p1_resolution_rad};
+}
+
+/// The commanded angle as the servo receives it: rounded to the resolution.
+inline double quantise(double q_rad, double resolution_rad) noexcept {
+  return resolution_rad > 0.0 ? std::round(q_rad / resolution_rad) * resolution_rad : q_rad;
+}
+
+}  // namespace legkit::sim
