@@ -27,14 +27,10 @@ template class legkit::KalmanCommandFilter<double>;
 
 // ---- README example: writing your own filter (docs/readme-policies.md) -----
 // BEGIN README EXAMPLE
-struct SlewLimit {  // at most 0.02 units change per sample; holds on NaN/inf
-  using Scalar = double;
-  legkit::WalkCommand<double> x = legkit::WalkCommand<double>::Zero();
-  legkit::WalkCommand<double> update(const legkit::WalkCommand<double>& d) noexcept {
-    if (d.allFinite()) x += (d - x).cwiseMax(-0.02).cwiseMin(0.02);
-    return x;
-  }
-  const legkit::WalkCommand<double>& value() const noexcept { return x; }
+struct SlewLimit {  // a CommandFilter: at most 0.02 change per sample; NaN/inf samples are ignored
+  using Scalar = double; using Cmd = legkit::WalkCommand<double>; Cmd x = Cmd::Zero();
+  Cmd update(const Cmd& d) noexcept { if (d.allFinite()) x += (d - x).cwiseMax(-0.02).cwiseMin(0.02); return x; }
+  const Cmd& value() const noexcept { return x; }
   legkit::PolicyStatus status() const noexcept { return legkit::PolicyStatus::ok; }
   void reset() noexcept { x.setZero(); }
 };

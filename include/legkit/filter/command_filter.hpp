@@ -29,4 +29,45 @@ concept CommandFilter = requires(F f, const F cf, const WalkCommand<typename F::
   { f.reset() } noexcept;
 };
 
+namespace detail {
+/// Shared state of the simple command filters: parameters, the held output and
+/// the status, with the NaN/inf and invalid-config rules of CommandFilter.
+template <class Scalar_, class Params_>
+class CommandFilterState {
+ public:
+  using Command = WalkCommand<Scalar_>;
+
+  [[nodiscard]] const Command& value() const noexcept { return value_; }
+  [[nodiscard]] PolicyStatus status() const noexcept { return valid_ ? status_ : PolicyStatus::invalid_config; }
+  [[nodiscard]] const Params_& params() const noexcept { return params_; }
+
+ protected:
+  CommandFilterState() noexcept = default;
+  explicit CommandFilterState(const Params_& params) noexcept : params_(params), valid_(params.valid()) {}
+
+  /// Take y as the new output if it is finite, else hold the last one.
+  Command accept(const Command& y) noexcept {
+    if (!y.allFinite()) {
+      status_ = PolicyStatus::nonfinite_input;
+      return value_;
+    }
+    status_ = PolicyStatus::ok;
+    return value_ = y;
+  }
+  Command reject_invalid_config() noexcept {
+    status_ = PolicyStatus::invalid_config;
+    return value_ = Command::Zero();
+  }
+  void reset_output(const Command& x0) noexcept {
+    value_ = x0;
+    status_ = PolicyStatus::ok;
+  }
+
+  Params_ params_{};
+  bool valid_ = true;
+  Command value_ = Command::Zero();
+  PolicyStatus status_ = PolicyStatus::ok;
+};
+}  // namespace detail
+
 }  // namespace legkit

@@ -26,49 +26,27 @@ struct ExponentialSmoothingParams {
 /// reset() starts again from zero (the robot standing), reset(x0) from x0.
 /// Invalid parameters: output zero, status invalid_config.
 template <class Scalar_>
-class ExponentialSmoothing {
+class ExponentialSmoothing : public detail::CommandFilterState<Scalar_, ExponentialSmoothingParams<Scalar_>> {
+  using Base = detail::CommandFilterState<Scalar_, ExponentialSmoothingParams<Scalar_>>;
+
  public:
   using Scalar = Scalar_;
   using Params = ExponentialSmoothingParams<Scalar_>;
   using Command = WalkCommand<Scalar_>;
 
   ExponentialSmoothing() noexcept = default;
-  explicit ExponentialSmoothing(const Params& params) noexcept : params_(params), valid_(params.valid()) {}
+  explicit ExponentialSmoothing(const Params& params) noexcept : Base(params) {}
 
   Command update(const Command& d) noexcept {
-    if (!valid_) {
-      status_ = PolicyStatus::invalid_config;
-      return value_ = Command::Zero();
-    }
-    if (!d.allFinite()) {
-      status_ = PolicyStatus::nonfinite_input;
-      return value_;
-    }
-    const Command x = params_.alpha.cwiseProduct(value_) +
-                      (Command::Ones() - params_.alpha).cwiseProduct(d);
-    if (!x.allFinite()) {  // overflow with huge finite samples
-      status_ = PolicyStatus::nonfinite_input;
-      return value_;
-    }
-    status_ = PolicyStatus::ok;
-    return value_ = x;
+    if (!this->valid_) return this->reject_invalid_config();
+    if (!d.allFinite()) return this->accept(d);  // holds: the sample must not reach the state
+    const Command& alpha = this->params_.alpha;
+    return this->accept(alpha.cwiseProduct(this->value_) + (Command::Ones() - alpha).cwiseProduct(d));
   }
 
   void reset() noexcept { reset(Command::Zero()); }
-  /// Start from x0 (ignored, i.e. zero, if not finite).
-  void reset(const Command& x0) noexcept {
-    value_ = x0.allFinite() ? x0 : Command::Zero();
-    status_ = PolicyStatus::ok;
-  }
-  [[nodiscard]] const Command& value() const noexcept { return value_; }
-  [[nodiscard]] PolicyStatus status() const noexcept { return valid_ ? status_ : PolicyStatus::invalid_config; }
-  [[nodiscard]] const Params& params() const noexcept { return params_; }
-
- private:
-  Params params_{};
-  bool valid_ = true;
-  Command value_ = Command::Zero();
-  PolicyStatus status_ = PolicyStatus::ok;
+  /// Start from x0 (zero if x0 is not finite).
+  void reset(const Command& x0) noexcept { this->reset_output(x0.allFinite() ? x0 : Command::Zero()); }
 };
 
 static_assert(CommandFilter<ExponentialSmoothing<double>>);

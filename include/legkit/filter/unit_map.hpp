@@ -22,42 +22,22 @@ struct UnitMapParams {
 /// Stateless except for the held output (the NaN rule of CommandFilter).
 /// Invalid parameters: output zero, status invalid_config.
 template <class Scalar_>
-class UnitMap {
+class UnitMap : public detail::CommandFilterState<Scalar_, UnitMapParams<Scalar_>> {
+  using Base = detail::CommandFilterState<Scalar_, UnitMapParams<Scalar_>>;
+
  public:
   using Scalar = Scalar_;
   using Params = UnitMapParams<Scalar_>;
   using Command = WalkCommand<Scalar_>;
 
   UnitMap() noexcept = default;
-  explicit UnitMap(const Params& params) noexcept : params_(params), valid_(params.valid()) {}
+  explicit UnitMap(const Params& params) noexcept : Base(params) {}
 
   Command update(const Command& d) noexcept {
-    if (!valid_) {
-      status_ = PolicyStatus::invalid_config;
-      return value_ = Command::Zero();
-    }
-    const Command y = params_.scale.cwiseProduct(d) + params_.offset;
-    if (!y.allFinite()) {
-      status_ = PolicyStatus::nonfinite_input;
-      return value_;
-    }
-    status_ = PolicyStatus::ok;
-    return value_ = y;
+    if (!this->valid_) return this->reject_invalid_config();
+    return this->accept(this->params_.scale.cwiseProduct(d) + this->params_.offset);
   }
-
-  void reset() noexcept {
-    value_.setZero();
-    status_ = PolicyStatus::ok;
-  }
-  [[nodiscard]] const Command& value() const noexcept { return value_; }
-  [[nodiscard]] PolicyStatus status() const noexcept { return valid_ ? status_ : PolicyStatus::invalid_config; }
-  [[nodiscard]] const Params& params() const noexcept { return params_; }
-
- private:
-  Params params_{};
-  bool valid_ = true;
-  Command value_ = Command::Zero();
-  PolicyStatus status_ = PolicyStatus::ok;
+  void reset() noexcept { this->reset_output(Command::Zero()); }
 };
 
 static_assert(CommandFilter<UnitMap<double>>);
