@@ -24,6 +24,8 @@ static std::atomic<long> g_eigen_malloc_violations{0};
 
 #include <doctest/doctest.h>
 
+#include "legkit/chain/biped.hpp"
+#include "legkit/robots/fumanoid.hpp"
 #include "legkit/zmp/com_trajectory.hpp"
 #include "legkit/zmp/lipm.hpp"
 #include "legkit/zmp/preview_controller.hpp"
@@ -58,12 +60,20 @@ template struct legkit::zmp::ComTrajectory<double>;
 namespace {
 using legkit::zmp::ZmpError;
 
-// FUmanoid CoM height: digest §1 / thesis §4 ("CoM about 35 cm above ground").
-// TODO(zmp): take it from include/legkit/robots/fumanoid.hpp once that header lands.
-constexpr double kFumanoidComHeight_m = 0.35;
-// Foot sole 0.12 m × 0.07 m: assumed (brief of issue 4; the thesis gives no sole size).
-constexpr double kFootLength_m = 0.12;
-constexpr double kFootWidth_m = 0.07;
+// The FUmanoid's numbers from robots/fumanoid.hpp: CoM height in the nominal stance
+// (torso height above the sole plus the whole-body CoM in the torso frame, ≈ 0.35 m,
+// thesis §4), the sole rectangle and the hip spacing.
+double fumanoidComHeight() {
+  const auto robot = legkit::fumanoid::make_robot<double>();
+  legkit::BipedData<legkit::fumanoid::LegChain, double> data;
+  const auto q = legkit::fumanoid::nominal_stance<double>();
+  return legkit::fumanoid::stance_height<double>() +
+         legkit::center_of_mass(robot, data, q, q).z();
+}
+const double kFumanoidComHeight_m = fumanoidComHeight();
+const double kFootLength_m = legkit::fumanoid::LegDimensions<double>{}.foot_length;
+const double kFootWidth_m = legkit::fumanoid::LegDimensions<double>{}.foot_width;
+const double kHipHalfWidth_m = legkit::fumanoid::LegDimensions<double>{}.hip_offset_y;
 
 template <class T>
 struct Walk {
@@ -71,14 +81,14 @@ struct Walk {
   std::vector<bool> is_foot;  // false for the start/end stance mid-points
 };
 
-// A 10-step walk on a gentle left curve (5° yaw per step), 5 cm steps, feet 10 cm
-// apart; single support 0.3 s, double support 0.1 s (2.5 steps/s), 1 s standing
+// A 10-step walk on a gentle left curve (5° yaw per step), 5 cm steps, feet at the
+// hip spacing; single support 0.3 s, double support 0.1 s (2.5 steps/s), 1 s standing
 // before and after. Every footstep is a real foot except the stance mid-points.
 template <class T>
 Walk<T> tenStepWalk(double step_m = 0.05, double yaw_per_step_rad = 5.0 * M_PI / 180.0,
                     double t_ss = 0.3, double t_ds = 0.1) {
   Walk<T> w;
-  const double half_width = 0.05;
+  const double half_width = kHipHalfWidth_m;
   double x = 0, y = 0, yaw = 0;
   auto push = [&](double px, double py, double pyaw, double ss, double ds, bool foot) {
     legkit::zmp::Footstep<T> f;
