@@ -16,6 +16,14 @@
 #include "legkit/filter/unit_map.hpp"
 #include "legkit/filter/walk_command.hpp"
 
+template struct legkit::UnitMapParams<float>;
+template struct legkit::UnitMapParams<double>;
+template struct legkit::ExponentialSmoothingParams<float>;
+template struct legkit::ExponentialSmoothingParams<double>;
+template struct legkit::KalmanCommandFilterParams<float>;
+template struct legkit::KalmanCommandFilterParams<double>;
+template class legkit::detail::CommandFilterState<float, legkit::UnitMapParams<float>>;
+template class legkit::detail::CommandFilterState<double, legkit::ExponentialSmoothingParams<double>>;
 template class legkit::UnitMap<float>;
 template class legkit::UnitMap<double>;
 template class legkit::MovingAverage<float, 8>;

@@ -28,6 +28,18 @@ template struct legkit::FallDetectorParams<float>;
 template struct legkit::FallDetectorParams<double>;
 template struct legkit::SensorReadings<float>;
 template struct legkit::SensorReadings<double>;
+template struct legkit::FootLoadCells<float>;
+template struct legkit::FootLoadCells<double>;
+template struct legkit::FootCellLayout<float>;
+template struct legkit::FootCellLayout<double>;
+template struct legkit::ImuReading<float>;
+template struct legkit::ImuReading<double>;
+template struct legkit::ContactUpdate<float>;
+template struct legkit::ContactUpdate<double>;
+template struct legkit::CenterOfPressure<float>;
+template struct legkit::CenterOfPressure<double>;
+template struct legkit::LateralLoadDifference<float>;
+template struct legkit::LateralLoadDifference<double>;
 template struct legkit::CenterOfPressureParams<float>;
 template struct legkit::CenterOfPressureParams<double>;
 template legkit::CenterOfPressure<float> legkit::center_of_pressure(const legkit::FootLoadCells<float>&,
@@ -319,4 +331,6 @@ TEST_CASE_TEMPLATE("fall detection: NaN/inf hold the state; invalid params; acce
   CHECK(std::abs(double(tilt(0)) - r) < 1e-6);
   CHECK(std::abs(double(tilt(1)) - p) < 1e-6);
   CHECK(legkit::tilt_from_accelerometer(Eigen::Matrix<S, 3, 1>(Eigen::Matrix<S, 3, 1>::Zero())).isZero());
+  const Eigen::Matrix<S, 3, 1> nan_accel(std::numeric_limits<S>::quiet_NaN(), S(0), S(9.81));
+  CHECK(legkit::tilt_from_accelerometer(nan_accel).isZero());
 }
