@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
 file(GLOB legkit_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(legkit_bench ${legkit_bench_sources})
-target_include_directories(legkit_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+# tests/support holds the KDL bridge and the test chains, shared with the tests.
+target_include_directories(legkit_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(legkit_bench PRIVATE legkit::legkit legkit_warnings
   benchmark::benchmark benchmark::benchmark_main ${orocos_kdl_LIBRARIES})

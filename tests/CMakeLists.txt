@@ -26,3 +26,7 @@ endforeach()
 if(LEGKIT_BUILD_SIMULATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
   add_subdirectory(sim)
 endif()
+
+# The umbrella header includes every public header.
+add_test(NAME umbrella_header_complete
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)

@@ -155,3 +155,25 @@ TEST_CASE("Numeric IK respects tight joint limits and reports when they hold it 
   CHECK(model.within_limits(r.q));
   CHECK(r.q(fumanoid::HIP_YAW) == doctest::Approx(0.1));
 }
+
+TEST_CASE("Numeric IK with locked joints keeps them at the seed (the walker's HIP_PITCH and FOOT_PITCH)") {
+  const Model<fumanoid::LegChain, double> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  Data<fumanoid::LegChain, double> data;
+  IkOptions<double> options;
+  options.locked = (1ull << fumanoid::HIP_PITCH) | (1ull << fumanoid::FOOT_PITCH);
+  std::mt19937 rng(99);
+  int converged = 0;
+  for (int n = 0; n < 1000; ++n) {
+    auto q = random_configuration(model, rng);
+    q(fumanoid::HIP_PITCH) = 0;
+    q(fumanoid::FOOT_PITCH) = 0;
+    PoseTask<double> task;
+    task.X_target = forward_kinematics(model, data, q);
+    const auto r = solve_ik(model, data, fumanoid::nominal_stance<double>(), options, task);
+    CHECK(r.q(fumanoid::HIP_PITCH) == 0.0);
+    CHECK(r.q(fumanoid::FOOT_PITCH) == 0.0);
+    converged += r.ok();
+  }
+  INFO("converged " << converged << " of 1000");
+  CHECK(converged >= 999);
+}

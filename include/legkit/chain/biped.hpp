@@ -66,9 +66,7 @@ const Vec3<Scalar_>& center_of_mass(const Biped<LegChain_, Scalar_>& robot,
 /// Jacobian weighted by its share of the total mass.
 template <class LegChain_, class Scalar_, class JL, class JR>
 void com_jacobian(const Biped<LegChain_, Scalar_>& robot, const BipedData<LegChain_, Scalar_>& data,
-                  Eigen::MatrixBase<JL> const& J_left, Eigen::MatrixBase<JR> const& J_right) {
-  auto& Jl = const_cast<Eigen::MatrixBase<JL>&>(J_left);
-  auto& Jr = const_cast<Eigen::MatrixBase<JR>&>(J_right);
+                  Eigen::MatrixBase<JL>& Jl, Eigen::MatrixBase<JR>& Jr) {
   com_jacobian(robot.left, data.left, Jl);
   com_jacobian(robot.right, data.right, Jr);
   Jl *= robot.left.total_mass / robot.total_mass;

@@ -52,8 +52,7 @@ const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
 /// center_of_mass() call. A massless chain gives a zero Jacobian.
 template <class Chain_, class Scalar_, class Derived>
 void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar_>& data,
-                  Eigen::MatrixBase<Derived> const& J_out) {
-  auto& J = const_cast<Eigen::MatrixBase<Derived>&>(J_out);
+                  Eigen::MatrixBase<Derived>& J) {
   static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == Chain_::dof,
                 "J is 3 x dof");
   const Scalar_ inv_m = model.total_mass > Scalar_(0) ? Scalar_(1) / model.total_mass : Scalar_(0);
@@ -81,7 +80,7 @@ void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar
 template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
 const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                                   const Eigen::MatrixBase<DerivedQ>& q,
-                                  Eigen::MatrixBase<DerivedJ> const& J) {
+                                  Eigen::MatrixBase<DerivedJ>& J) {
   forward_kinematics(model, data, q);
   center_of_mass(model, data);
   com_jacobian(model, data, J);

@@ -36,7 +36,7 @@ template <class Scalar_> struct PoseTask {
   template <class M, class D, class E, class J>
   TaskError<Scalar_> evaluate(const M&, D& data, E& e, J& Jt) const {
     const Pose<Scalar_>& X = data.X_BaseTip();
-    Mat<Scalar_, 6, M::dof> J6 = Mat<Scalar_, 6, M::dof>::Zero();
+    Mat<Scalar_, 6, M::dof> J6;
     tip_jacobian(data, J6);
     const Vec3<Scalar_> e_p = X_target.p - X.p;
     const Vec3<Scalar_> e_r = rotation_error(X_target.R, X.R);
@@ -56,7 +56,7 @@ template <class Scalar_> struct PositionTask {
 
   template <class M, class D, class E, class J>
   TaskError<Scalar_> evaluate(const M&, D& data, E& e, J& Jt) const {
-    Mat<Scalar_, 6, M::dof> J6 = Mat<Scalar_, 6, M::dof>::Zero();
+    Mat<Scalar_, 6, M::dof> J6;
     tip_jacobian(data, J6);
     const Vec3<Scalar_> e_p = p_target - data.X_BaseTip().p;
     e = weight * e_p;

@@ -37,6 +37,9 @@ template <class Scalar_> struct IkOptions {
   /// Further attempts from deterministic spread seeds when the first one ends
   /// in a local minimum (e.g. against a joint limit); the best result wins.
   int restarts = 4;
+  /// Bit k set: DoF k stays at its seed value (e.g. the FUmanoid's HIP_PITCH
+  /// and FOOT_PITCH, held constant by the walker, thesis §5.1).
+  unsigned long long locked = 0;
 };
 
 /// Invariant: q is finite and inside the model's limits whatever the status.
@@ -66,7 +69,7 @@ StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& 
   const auto one = [&](const auto& task) {
     using T = std::remove_cvref_t<decltype(task)>;
     Mat<S, T::rows, 1> e_t;
-    Mat<S, T::rows, M::dof> J_t = Mat<S, T::rows, M::dof>::Zero();
+    Mat<S, T::rows, M::dof> J_t;
     const TaskError<S> err = task.evaluate(model, data, e_t, J_t);
     e.template segment<T::rows>(row) = e_t;
     Jac.template middleRows<T::rows>(row) = J_t;
@@ -93,6 +96,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
   constexpr int N = Chain_::dof;
   constexpr int R = (Tasks::rows + ... + 0);
   static_assert(sizeof...(Tasks) > 0, "at least one task");
+  static_assert(N <= 64, "IkOptions::locked has 64 bits");
   static_assert((IkTask<Tasks, Model<Chain_, S>, Data<Chain_, S>> && ...), "tasks model IkTask");
   using Q = Vec<S, N>;
 
@@ -128,7 +132,8 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
     // Active set: a joint at a limit that the step would push further out stays put.
     Eigen::Matrix<bool, N, 1> frozen;
     for (int k = 0; k < N; ++k)
-      frozen(k) = (result.q(k) <= model.q_lower(k) && g(k) < S(0)) ||
+      frozen(k) = ((options.locked >> k) & 1ull) != 0 ||
+                  (result.q(k) <= model.q_lower(k) && g(k) < S(0)) ||
                   (result.q(k) >= model.q_upper(k) && g(k) > S(0));
     bool accepted = false;
     while (!accepted && lambda < lambda_max) {
@@ -204,8 +209,10 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
   int iterations = best.iterations;
   for (int k = 0; k < options.restarts && best.status != IkStatus::converged &&
                   best.status != IkStatus::invalid_input; ++k) {
-    IkResult<Scalar_, Chain_::dof> r =
-        detail::solve_ik_once(model, data, detail::spread_seed(model, k), options, tasks...);
+    Vec<Scalar_, Chain_::dof> spread = detail::spread_seed(model, k);
+    for (int j = 0; j < Chain_::dof; ++j)
+      if ((options.locked >> j) & 1ull) spread(j) = seed(j);
+    IkResult<Scalar_, Chain_::dof> r = detail::solve_ik_once(model, data, spread, options, tasks...);
     iterations += r.iterations;
     const auto score = [](const IkResult<Scalar_, Chain_::dof>& x) { return x.position_error + x.rotation_error; };
     if (r.status == IkStatus::converged || score(r) < score(best)) best = r;
