@@ -30,3 +30,10 @@ endif()
 # The umbrella header includes every public header.
 add_test(NAME umbrella_header_complete
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)
+
+# Packaging: find_package(legkit) after install, and add_subdirectory, both
+# work for a user and leak none of legkit's test targets.
+add_test(NAME packaging_consumer
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
+set_tests_properties(packaging_consumer PROPERTIES TIMEOUT 300)

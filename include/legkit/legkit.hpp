@@ -1,13 +1,14 @@
 // legkit: kinematics and gait generation for small humanoid robots.
-// The umbrella header; each area also has its own headers (README, "API").
+// The umbrella header: every public header, by area (README, "API").
 #pragma once
 
 // core
 #include "legkit/core/pose.hpp"
 #include "legkit/core/rotation.hpp"
 #include "legkit/core/scalar.hpp"
+#include "legkit/core/static_for.hpp"
 
-// chain: compile-time joint chains and their algorithms
+// chain
 #include "legkit/chain/biped.hpp"
 #include "legkit/chain/center_of_mass.hpp"
 #include "legkit/chain/chain.hpp"
@@ -19,9 +20,46 @@
 #include "legkit/chain/model.hpp"
 #include "legkit/chain/numeric_ik.hpp"
 
-// ik: closed-form leg solvers
+// ik
 #include "legkit/ik/fumanoid_leg_ik.hpp"
 #include "legkit/ik/leg_ik_result.hpp"
+#include "legkit/ik/newton_refine.hpp"
+#include "legkit/ik/six_dof_leg_ik.hpp"
+
+// control
+#include "legkit/control/controller.hpp"
+#include "legkit/control/pid.hpp"
+#include "legkit/control/policy_status.hpp"
+
+// filter
+#include "legkit/filter/command_filter.hpp"
+#include "legkit/filter/exponential_smoothing.hpp"
+#include "legkit/filter/kalman_command_filter.hpp"
+#include "legkit/filter/moving_average.hpp"
+#include "legkit/filter/unit_map.hpp"
+#include "legkit/filter/walk_command.hpp"
+
+// limit
+#include "legkit/limit/box_limiter.hpp"
+#include "legkit/limit/half_ellipsoids_limiter.hpp"
+#include "legkit/limit/octahedron_limiter.hpp"
+#include "legkit/limit/ray_limiter.hpp"
+#include "legkit/limit/speed_limiter.hpp"
+
+// sensors
+#include "legkit/sensors/center_of_pressure.hpp"
+#include "legkit/sensors/fall_detector.hpp"
+#include "legkit/sensors/foot_contact.hpp"
+#include "legkit/sensors/readings.hpp"
+
+// zmp
+#include "legkit/zmp/com_trajectory.hpp"
+#include "legkit/zmp/dare.hpp"
+#include "legkit/zmp/lipm.hpp"
+#include "legkit/zmp/preview_controller.hpp"
+#include "legkit/zmp/zmp_error.hpp"
+#include "legkit/zmp/zmp_reference.hpp"
 
 // robots
 #include "legkit/robots/fumanoid.hpp"
+#include "legkit/robots/op3.hpp"

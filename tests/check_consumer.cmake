@@ -1,0 +1,18 @@
+# Installs legkit from this build tree into a scratch prefix, then builds and
+# runs a consumer with find_package(legkit), and another with add_subdirectory.
+set(work ${BINARY_DIR}/consumer_check)
+file(REMOVE_RECURSE ${work})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed: ${ARGN}\n${out}\n${err}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${work}/prefix)
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${work}/installed -DCMAKE_PREFIX_PATH=${work}/prefix)
+run(${CMAKE_COMMAND} --build ${work}/installed)
+run(${work}/installed/consumer)
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${work}/subdir -DLEGKIT_SOURCE_DIR=${SOURCE_DIR})
+run(${CMAKE_COMMAND} --build ${work}/subdir)
+run(${work}/subdir/consumer)
+message(STATUS "find_package(legkit) and add_subdirectory both work")
