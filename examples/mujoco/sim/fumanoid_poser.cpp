@@ -1,37 +1,20 @@
 #include "fumanoid_poser.hpp"
 
 namespace legkit::sim {
-namespace {
-
-/// The leg with HIP_PITCH and FOOT_PITCH pinned at 0 (limits [0, 0]): the
-/// thesis' IK keeps them constant and lets the parallelograms keep the sole level.
-ChainGeometry<fumanoid::LegChain, double> pinned(ChainGeometry<fumanoid::LegChain, double> g) {
-  const auto joint = [](int dof) { return fumanoid::LegChain::joint_of_dof[static_cast<std::size_t>(dof)]; };
-  g.joints[joint(fumanoid::HIP_PITCH)].limits = {0.0, 0.0};
-  g.joints[joint(fumanoid::FOOT_PITCH)].limits = {0.0, 0.0};
-  return g;
-}
-
-}  // namespace
 
 FumanoidPoser::FumanoidPoser(const fumanoid::RobotGeometry<double>& geometry)
     : geometry_(geometry),
-      ik_left_(pinned(geometry.leg(fumanoid::Side::left))),
-      ik_right_(pinned(geometry.leg(fumanoid::Side::right))),
+      ik_left_(fumanoid::Side::left, geometry.dimensions, geometry.leg_limits),
+      ik_right_(fumanoid::Side::right, geometry.dimensions, geometry.leg_limits),
       robot_(fumanoid::make_robot<double>(geometry)) {
   q_left = fumanoid::nominal_stance(geometry.dimensions);
   q_right = q_left;
 }
 
 bool FumanoidPoser::leg(fumanoid::Side side, const Vec3<double>& p_Torso_sole, LegQ& q) {
-  PoseTask<double> task;
-  task.X_target.p = p_Torso_sole;  // level sole: R = identity
-  IkOptions<double> opt;
-  opt.tolerance_position = 1e-9;
-  opt.tolerance_rotation = 1e-9;
-  const bool left = side == fumanoid::Side::left;
-  const auto r = left ? solve_ik(ik_left_, data_left_, q, opt, task) : solve_ik(ik_right_, data_right_, q, opt, task);
-  if (!r.ok() && !(r.position_error < 1e-7 && r.rotation_error < 1e-6)) return false;
+  const auto& ik = side == fumanoid::Side::left ? ik_left_ : ik_right_;
+  const auto r = ik.solve_torso(p_Torso_sole, 0.0);
+  if (!r.ok()) return false;
   q = r.q;
   return true;
 }
@@ -45,6 +28,11 @@ JointVector FumanoidPoser::whole_body(const LegQ& q_left, const LegQ& q_right) {
 
 Vec3<double> FumanoidPoser::com_torso(const LegQ& ql, const LegQ& qr) {
   return center_of_mass(robot_, robot_data_, ql, qr);
+}
+
+Pose<double> FumanoidPoser::X_Torso_sole(fumanoid::Side side, const LegQ& q) {
+  const bool left = side == fumanoid::Side::left;
+  return forward_kinematics(left ? robot_.left : robot_.right, left ? robot_data_.left : robot_data_.right, q);
 }
 
 Vec3<double> FumanoidPoser::p_Torso_sole_nominal(fumanoid::Side side) const {
@@ -61,7 +49,7 @@ JointVector FumanoidPoser::stance() {
 bool FumanoidPoser::pose_over(const std::array<Vec3<double>, 2>& p_World_sole, const Eigen::Vector2d& com_xy,
                               double torso_height_m, JointVector& q, Vec3<double>& p_World_torso) {
   // Fixed point on the torso position: the CoM moves nearly one to one with
-  // it; four rounds bring the error far below a millimetre.
+  // it; a few rounds bring the error far below a millimetre.
   Vec3<double> p = p_World_torso;
   p.z() = torso_height_m;
   LegQ ql = q_left, qr = q_right;

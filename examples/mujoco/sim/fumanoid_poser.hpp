@@ -2,15 +2,15 @@
 // angles for sole poses in the torso frame, and the torso placement that puts
 // the whole-robot CoM over a ground point (statically, as in thesis §6.3.2's
 // CoM shift), feet fixed on the ground, torso level.
-// Uses the numeric IK (chain/numeric_ik.hpp, thesis §5.2) with HIP_PITCH and
-// FOOT_PITCH held at 0 as in the geometric IK of thesis §5.1.
+// Uses the library's geometric leg IK (ik/fumanoid_leg_ik.hpp, thesis §5.1:
+// HIP_PITCH and FOOT_PITCH held at 0, the parallelograms keep the sole level).
 #pragma once
 
 #include "fumanoid_model.hpp"
 #include "simulation.hpp"
 
 #include "legkit/chain/biped.hpp"
-#include "legkit/chain/numeric_ik.hpp"
+#include "legkit/ik/fumanoid_leg_ik.hpp"
 #include "legkit/robots/fumanoid.hpp"
 
 namespace legkit::sim {
@@ -21,8 +21,8 @@ class FumanoidPoser {
 
   explicit FumanoidPoser(const fumanoid::RobotGeometry<double>& geometry = {});
 
-  /// Leg angles for a level sole at p_Torso_sole (torso frame), warm-started
-  /// from q (in/out). Returns false (q unchanged) if the IK does not converge.
+  /// Leg angles for a level sole at p_Torso_sole (torso frame), no yaw.
+  /// Returns false (q unchanged) if the IK reports no exact solution.
   bool leg(fumanoid::Side side, const Vec3<double>& p_Torso_sole, LegQ& q);
 
   /// The 21-joint vector (arms and head at 0) from the two legs.
@@ -34,9 +34,12 @@ class FumanoidPoser {
   /// A static pose: feet at p_World_sole (level), torso level at height
   /// torso_height_m above the ground; the torso's horizontal position is
   /// solved so that the CoM's ground projection is com_xy. Returns false if
-  /// the IK fails. The legs' angles are warm-started from the last call.
+  /// the IK fails. The last legs' solution is kept in q_left, q_right.
   bool pose_over(const std::array<Vec3<double>, 2>& p_World_sole, const Eigen::Vector2d& com_xy,
                  double torso_height_m, JointVector& q, Vec3<double>& p_World_torso);
+
+  /// The sole's pose in the torso frame for leg angles q (library FK).
+  [[nodiscard]] Pose<double> X_Torso_sole(fumanoid::Side side, const LegQ& q);
 
   /// The nominal stance through the IK: soles straight under the hips,
   /// fumanoid::stance_height() below the torso.
@@ -45,12 +48,11 @@ class FumanoidPoser {
   /// Where the soles are in the nominal stance, torso frame.
   [[nodiscard]] Vec3<double> p_Torso_sole_nominal(fumanoid::Side side) const;
 
-  LegQ q_left = LegQ::Zero(), q_right = LegQ::Zero();  ///< warm starts (last solution)
+  LegQ q_left = LegQ::Zero(), q_right = LegQ::Zero();  ///< the last solution
 
  private:
   fumanoid::RobotGeometry<double> geometry_;
-  Model<fumanoid::LegChain, double> ik_left_, ik_right_;
-  Data<fumanoid::LegChain, double> data_left_{}, data_right_{};
+  fumanoid::LegIk<double> ik_left_, ik_right_;
   Biped<fumanoid::LegChain, double> robot_;
   BipedData<fumanoid::LegChain, double> robot_data_{};
 };

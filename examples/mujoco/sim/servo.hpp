@@ -31,13 +31,17 @@ inline constexpr double dynamixel_p1_resolution_rad = 300.0 / 1024.0 * std::numb
 inline constexpr double dynamixel_p2_resolution_rad = 2.0 * std::numbers::pi / 4096.0;
 /// RX series factory compliance slope, 32 steps (RX-28/RX-64 manuals v1.10, thesis refs [40, 41]).
 inline constexpr double rx_compliance_slope_rad = 32.0 * dynamixel_p1_resolution_rad;
+/// Leg setting, 8 steps (2.3°): assumed, as a team stiffens its leg servos.
+/// With the factory 32 the simulated robot cannot hold its CoM over one foot
+/// (hip and foot roll yield under the load and it tips over the sole's edge).
+inline constexpr double rx_leg_compliance_slope_rad = 8.0 * dynamixel_p1_resolution_rad;
 
 /// RX-64 (legs). Torque and speed: midpoints of thesis Table 4.1
 /// (5.0–7.5 N·m, 5.5–6.6 rad/s over 12–18.5 V). Armature: assumed, order of
 /// a small coreless rotor (~9e-8 kg·m²) times the 1:200 gear ratio squared.
-/// Friction loss: assumed.
+/// Friction loss: assumed. Compliance slope: the leg setting above.
 constexpr ServoParams rx64() noexcept {
-  return {6.25, 6.05, rx_compliance_slope_rad, 3.5e-3, 0.03, dynamixel_p1_resolution_rad};
+  return {6.25, 6.05, rx_leg_compliance_slope_rad, 3.5e-3, 0.03, dynamixel_p1_resolution_rad};
 }
 
 /// RX-28 (arms, head). Midpoints of thesis Table 4.1 (2.8–3.7 N·m,

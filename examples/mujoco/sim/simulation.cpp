@@ -210,6 +210,7 @@ Truth Simulation::truth() const {
     const int b = foot_[f];
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d_->xmat + 9 * b);
     t.p_World_sole[f] = Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * b) + R * desc_.p_Foot_sole[f];
+    t.R_World_sole[f] = R;
   }
   for (int i = 0; i < d_->ncon; ++i) {
     const mjContact& c = d_->contact[i];

@@ -68,6 +68,7 @@ struct Truth {
   Eigen::Vector3d p_World_torso = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_World_torso = Eigen::Matrix3d::Identity();
   std::array<Eigen::Vector3d, 2> p_World_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Matrix3d, 2> R_World_sole{Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()};
   std::array<bool, 2> contact{false, false};                ///< any foot geom touches the floor
   std::array<double, 2> normal_force_N{0.0, 0.0};           ///< summed floor normal force per foot
   double tilt_rad = 0.0;                                    ///< torso z axis from vertical
