@@ -363,6 +363,15 @@ int main(int argc, char** argv) {
     });
   };
   const double w_plot = 0.04, phi_plot = 10.0 * kPi / 180.0;  // assumed mid-range values
+  // Runs a case; the plotted one also goes to CSV and PNG. Empty on failure.
+  auto runCase = [&](const Case& c, bool write, const char* title) {
+    std::vector<Sample> v = run(c, *pc, robot, torso_z);
+    if (write && !v.empty()) {
+      writeCsv(dir + "/zmp_" + c.name + ".csv", v);
+      plot(dir, c.name, title, c.name == "turn");
+    }
+    return v;
+  };
 
   // Sideways: relative to the torso, per single support and per whole step.
   std::printf("\nSideways walk (4 steps/s): lateral foot motion relative to the torso, "
@@ -370,13 +379,9 @@ int main(int argc, char** argv) {
               "   w [m] | SS window: swing  support  share | whole step: swing  support  share "
               "| HIP_ROLL per w [rad/m]: swing support | ZMP RMS LIPM / body [mm]\n");
   for (const double w : {0.02, 0.04, 0.06}) {
-    const Case c = sideways(w);
-    const std::vector<Sample> v = run(c, *pc, robot, torso_z);
+    const std::vector<Sample> v =
+        runCase(sideways(w), w == w_plot, "FUmanoid sideways walk, 4 cm steps, 4 steps/s");
     if (v.empty()) return 1;
-    if (w == w_plot) {
-      writeCsv(dir + "/zmp_sideways.csv", v);
-      plot(dir, "sideways", "FUmanoid sideways walk, 4 cm steps, 4 steps/s", false);
-    }
     const auto rs = ramps(v);
     double a[6] = {0, 0, 0, 0, 0, 0};
     int n = 0;
@@ -398,13 +403,9 @@ int main(int argc, char** argv) {
               "phi\n   phi [deg] | swing leg  support leg | ZMP RMS LIPM / body [mm]\n");
   for (const double deg : {5.0, 10.0, 20.0}) {
     const double phi = deg * kPi / 180.0;
-    const Case c = turn(phi);
-    const std::vector<Sample> v = run(c, *pc, robot, torso_z);
+    const std::vector<Sample> v =
+        runCase(turn(phi), phi == phi_plot, "FUmanoid turn in place, 10 deg per step, 4 steps/s");
     if (v.empty()) return 1;
-    if (phi == phi_plot) {
-      writeCsv(dir + "/zmp_turn.csv", v);
-      plot(dir, "turn", "FUmanoid turn in place, 10 deg per step, 4 steps/s", true);
-    }
     const auto rs = ramps(v);
     double ys = 0, yp = 0;
     int n = 0;

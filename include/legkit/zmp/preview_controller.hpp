@@ -61,8 +61,9 @@ class PreviewController {
   using Scalar = Scalar_;
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
-  /// Any vector view with unit or non-unit stride binds without a copy
-  /// (a segment, a column or a row of a matrix, a mapped std::array).
+  /// Any vector view with unit or non-unit stride binds without a copy (a segment,
+  /// a column or a row of a matrix, a mapped std::array); an arbitrary expression
+  /// (e.g. 2 * v) would be evaluated into a temporary, which allocates.
   using Window = Eigen::Ref<const VectorX, 0, Eigen::InnerStride<>>;
 
   /// Checks the configuration, solves the Riccati equation and computes the gains.
