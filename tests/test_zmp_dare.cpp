@@ -22,6 +22,9 @@ template struct legkit::zmp::PreviewConfig<float>;
 template struct legkit::zmp::PreviewConfig<double>;
 template struct legkit::zmp::DareSolution<double, 4>;
 template struct legkit::zmp::DareSolution<float, 4>;
+template struct legkit::zmp::DareOptions<float>;
+template struct legkit::zmp::DareOptions<double>;
+template class legkit::zmp::Result<legkit::zmp::PreviewController<float>>;
 template class legkit::zmp::Result<legkit::zmp::PreviewController<double>>;
 
 namespace {
