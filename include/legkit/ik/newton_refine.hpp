@@ -1,0 +1,56 @@
+// Newton refinement of a near solution on the exact chain (thesis §5.2's
+// Jacobian, full steps): a closed-form IK of an idealised leg lands within a
+// fraction of a millimetre; two or three steps remove the rest.
+#pragma once
+
+#include "legkit/chain/jacobian.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace legkit {
+
+template <class Scalar_> struct RefineResult {
+  bool converged = false;
+  int steps = 0;               ///< Newton steps taken
+  Scalar_ position_error{};    ///< m, at the returned q
+  Scalar_ rotation_error{};    ///< rad (sine of the angle; equal to it at these sizes)
+};
+
+/// Newton steps q <- q + J⁻¹·e (damped by λ = `damping`, assumed: far below
+/// a leg's singular values) on a square (6-DoF) chain until the tip
+/// pose is within tolerance of X_target, at most max_steps. On a singular or
+/// too large step q keeps its last value and converged is false. q stays finite;
+/// joint limits are the caller's to check. Never allocates, never throws.
+template <class Chain_, class Scalar_>
+RefineResult<Scalar_> newton_refine(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
+                                    const Pose<Scalar_>& X_target, Vec<Scalar_, Chain_::dof>& q, int max_steps,
+                                    const Scalar_& tolerance_position, const Scalar_& tolerance_rotation,
+                                    const Scalar_& max_step = Scalar_(0.2),
+                                    const Scalar_& damping = Scalar_(1e-6)) noexcept {
+  static_assert(Chain_::dof == 6, "Newton steps need a square Jacobian: a 6-DoF chain");
+  using S = Scalar_;
+  RefineResult<S> out;
+  Mat<S, 6, 6> J;
+  Vec<S, 6> e;
+  for (;;) {
+    const Pose<S>& X = jacobian(model, data, q, J);
+    const Mat3<S> M = X_target.R * X.R.transpose();  // the remaining rotation, base frame
+    e.template head<3>() = X_target.p - X.p;
+    e.template tail<3>() = S(0.5) * Vec3<S>(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+    out.position_error = e.template head<3>().norm();
+    out.rotation_error = e.template tail<3>().norm();
+    out.converged = out.position_error <= tolerance_position && out.rotation_error <= tolerance_rotation &&
+                    M.trace() > S(1);  // |angle| < π/2: the sine above is the angle's
+    if (out.converged || out.steps >= max_steps) return out;
+    // Damped least squares with a tiny λ: Newton's step where J is regular, bounded at the straight leg.
+    Mat<S, 6, 6> A = J.transpose() * J;
+    A.diagonal().array() += damping * damping;
+    const Vec<S, 6> dq = A.ldlt().solve(J.transpose() * e);
+    const S step = dq.template lpNorm<Eigen::Infinity>();
+    if (!detail::is_finite(step) || step > max_step) return out;
+    q += dq;
+    ++out.steps;
+  }
+}
+
+}  // namespace legkit

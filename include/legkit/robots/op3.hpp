@@ -1,0 +1,203 @@
+// The ROBOTIS OP3, legkit's second reference robot: a kid-size humanoid with
+// the standard 6-DoF leg (design.md "a second robot"; its IK: six_dof_leg_ik.hpp
+// in closed form, then Newton steps on the exact chain, newton_refine.hpp).
+//
+// Numbers from the MuJoCo Menagerie model robotis_op3/op3.xml (commit
+// 361161b2b9b901d8f4133cb113aa6b26c8ca1bdc, google-deepmind/mujoco_menagerie,
+// derived there from ROBOTIS' public URDF), Apache License 2.0; copied here as
+// /work/shared/data/robotis_op3/op3_nomesh.xml. Frames as in the model (REP-103);
+// joint angles equal the model's joint positions, signs included.
+#pragma once
+
+#include "legkit/chain/biped.hpp"
+#include "legkit/ik/newton_refine.hpp"
+#include "legkit/ik/six_dof_leg_ik.hpp"
+
+namespace legkit::op3 {
+
+enum class Side { left, right };
+
+/// Index of each leg joint in a leg's q (the model's l_/r_ joint names).
+enum LegJoint : int { HIP_YAW = 0, HIP_ROLL, HIP_PITCH, KNEE, ANK_PITCH, ANK_ROLL, LEG_DOF };
+
+/// Axes as the left leg has them in the model: hip yaw about −z, hip roll
+/// about −x, hip pitch and knee about +y, ankle pitch about −y, ankle roll
+/// about +x; then the sole. The right leg's pitch axes are reversed (−y, −y,
+/// +y): its hip pitch frame is turned by π about z (so its +y is the model's
+/// −y) and its ankle roll frame turned back, so both legs share this type
+/// (Biped needs one) while every angle still equals the model's. Hence
+/// data.X_BaseBody[HIP_PITCH..ANK_PITCH] of the right leg are the model's
+/// body frames turned by π about z; all other frames are the model's.
+using LegChain = Chain<Revolute<Axis::Z, -1>, Revolute<Axis::X, -1>, Revolute<Axis::Y, +1>,
+                       Revolute<Axis::Y, +1>, Revolute<Axis::Y, -1>, Revolute<Axis::X, +1>, Fixed>;
+static_assert(LegChain::dof == LEG_DOF);
+
+/// Lengths of the model, m: thigh 0.11015, shank 0.11; the ankle axes cross
+/// 0.0241 m ahead of the ankle-roll body origin; the sole point is 0.0305 m
+/// below that crossing, on the bottom face of the foot box (the box centre is
+/// 0.1 mm behind and 13 mm outward of it).
+template <class Scalar_> struct LegDimensions {
+  Scalar_ hip_offset_y = Scalar_(0.035), hip_yaw_to_roll = Scalar_(0.0285);
+  Scalar_ roll_to_pitch_x = Scalar_(0.0241), roll_frame_x = Scalar_(-0.024);  ///< 0.1 mm apart: the hip axes miss
+  Scalar_ pitch_axis_y = Scalar_(0.019);  ///< along the pitch axes, undone at the ankle roll frame
+  Scalar_ thigh = Scalar_(0.11015), shank = Scalar_(0.11);
+  Scalar_ ankle_roll_to_axes_x = Scalar_(0.0241), ankle_to_sole = Scalar_(0.0305);
+};
+
+/// Joint limits, rad, in q units (the model's signs). The model has none (its
+/// actuators accept ±π); these are assumed from the leg's mechanics, knees
+/// bending one way only, and must be tuned on the robot.
+template <class Scalar_> struct LegLimits {
+  Limits<Scalar_> hip_yaw{Scalar_(-1.0), Scalar_(1.0)};
+  Limits<Scalar_> hip_roll{Scalar_(-0.6), Scalar_(0.6)};
+  Limits<Scalar_> hip_pitch{Scalar_(-1.6), Scalar_(0.6)};  ///< left; thigh forward is q < 0
+  Limits<Scalar_> knee{Scalar_(0.0), Scalar_(2.3)};        ///< left; bending is q > 0
+  Limits<Scalar_> ank_pitch{Scalar_(-1.0), Scalar_(1.0)};
+  Limits<Scalar_> ank_roll{Scalar_(-0.6), Scalar_(0.6)};
+
+  /// The limits of one side: the right leg's pitch axes are reversed.
+  constexpr std::array<Limits<Scalar_>, 6> of(Side side) const {
+    const auto flip = [&](Limits<Scalar_> l) { return side == Side::right ? Limits<Scalar_>{-l.upper, -l.lower} : l; };
+    return {hip_yaw, hip_roll, flip(hip_pitch), flip(knee), flip(ank_pitch), ank_roll};
+  }
+};
+
+namespace detail {
+template <class S> constexpr Inertial<S> body(double m, double x, double y, double z) {
+  return Inertial<S>{S(m), {S(x), S(y), S(z)}};
+}
+/// A point given in a model frame, expressed in that frame turned by π about z.
+template <class S> constexpr Inertial<S> turned(Inertial<S> b) {
+  b.com[0] = -b.com[0];
+  b.com[1] = -b.com[1];
+  return b;
+}
+}  // namespace detail
+
+/// The exact leg chain of one side in the torso (body_link) frame: placements
+/// of the model, body masses and inertial CoMs (positions only; the model's
+/// rotational inertia is not used by legkit).
+template <class Scalar_>
+constexpr ChainGeometry<LegChain, Scalar_> leg_geometry(Side side, const LegLimits<Scalar_>& l = {},
+                                                        const LegDimensions<Scalar_>& d = {}) {
+  using detail::body;
+  using S = Scalar_;
+  const bool right = side == Side::right;
+  const S s = right ? S(-1) : S(1), o{}, pi = pi_v<S>;
+  ChainGeometry<LegChain, S> g{};
+  const auto lim = l.of(side);
+  for (std::size_t k = 0; k < 6; ++k) g.joints[k].limits = lim[k];
+  g.joints[0].origin = {o, s * d.hip_offset_y, o, o, o, o};
+  g.joints[0].body = body<S>(0.01181, -0.00157, 0, -0.00774);
+  g.joints[1].origin = {d.roll_frame_x, o, -d.hip_yaw_to_roll, o, o, o};
+  g.joints[1].body = body<S>(0.17886, 0.00388, s * 0.00028, -0.01214);
+  g.joints[2].origin = {d.roll_to_pitch_x, s * d.pitch_axis_y, o, o, o, right ? pi : o};
+  g.joints[3].origin = {o, o, -d.thigh, o, o, o};
+  g.joints[4].origin = {o, o, -d.shank, o, o, o};
+  const auto hip_pitch = body<S>(0.11543, 0.00059, -s * 0.01901, -0.08408);
+  const auto knee = body<S>(0.04015, 0, -s * 0.02151, -0.055);
+  const auto ank_pitch = body<S>(0.17886, -0.02022, -s * 0.01872, 0.01214);
+  g.joints[2].body = right ? detail::turned(hip_pitch) : hip_pitch;
+  g.joints[3].body = right ? detail::turned(knee) : knee;
+  g.joints[4].body = right ? detail::turned(ank_pitch) : ank_pitch;
+  // Ankle roll frame, model: (−0.0241, ∓0.019, 0) in the ankle pitch frame.
+  g.joints[5].origin = {s * -d.ankle_roll_to_axes_x, -d.pitch_axis_y, o, o, o, right ? pi : o};
+  g.joints[5].body = body<S>(0.06934, 0.02373, s * 0.01037, -0.0276);
+  g.joints[6].origin = {d.ankle_roll_to_axes_x, o, -d.ankle_to_sole, o, o, o};
+  return g;
+}
+
+/// Torso (body_link), head and arms at their zero pose, combined into one
+/// body in the torso frame (inertial positions of the model summed along each
+/// body's position chain; none of these bodies is rotated in the model).
+template <class Scalar_> constexpr Inertial<Scalar_> upper_body() {
+  using detail::body;
+  using S = Scalar_;
+  // Body positions: head_pan (−0.001, 0, 0.1365), head_tilt +(0.01, 0.019, 0.0285);
+  // sho_pitch (−0.001, ±0.06, 0.111), sho_roll +(0.019, ±0.0285, −0.01), el +(0, ±0.0904, −0.0001).
+  const std::array<Inertial<S>, 9> parts{
+      body<S>(1.34928, -0.01501, 0.00013, 0.06582),
+      body<S>(0.01176, -0.001 + 0.00233, 0, 0.1365 + 0.00823),
+      body<S>(0.13631, -0.001 + 0.01 + 0.0023, 0.019 - 0.01863, 0.1365 + 0.0285 + 0.0277),
+      body<S>(0.01176, -0.001, 0.06 + 0.00823, 0.111 - 0.00233),
+      body<S>(0.17758, -0.001 + 0.019 - 0.01844, 0.06 + 0.0285 + 0.04514, 0.111 - 0.01 + 0.00028),
+      body<S>(0.04127, -0.001 + 0.019 - 0.019, 0.06 + 0.0285 + 0.0904 + 0.07033, 0.111 - 0.01 - 0.0001 + 0.0038),
+      body<S>(0.01176, -0.001, -0.06 - 0.00823, 0.111 - 0.00233),
+      body<S>(0.17758, -0.001 + 0.019 - 0.01844, -0.06 - 0.0285 - 0.04514, 0.111 - 0.01 + 0.00028),
+      body<S>(0.04127, -0.001 + 0.019 - 0.019, -0.06 - 0.0285 - 0.0904 - 0.07033, 0.111 - 0.01 - 0.0001 + 0.0038)};
+  return combine(parts);
+}
+
+/// The whole robot (3.15 kg as modelled) for Biped's CoM algorithms.
+template <class Scalar_> Biped<LegChain, Scalar_> make_robot(const LegLimits<Scalar_>& l = {}) {
+  return Biped<LegChain, Scalar_>(leg_geometry<Scalar_>(Side::left, l), leg_geometry<Scalar_>(Side::right, l),
+                                  upper_body<Scalar_>());
+}
+
+/// The leg for the closed-form solver, exact: the 0.1 mm hip pitch offset lies
+/// along the roll axis, and the ±0.019 m shifts along the pitch axes cancel.
+template <class Scalar_>
+constexpr SixDofLegGeometry<Scalar_> six_dof_geometry(Side side, const LegLimits<Scalar_>& l = {},
+                                                      const LegDimensions<Scalar_>& d = {}) {
+  using S = Scalar_;
+  const bool right = side == Side::right;
+  SixDofLegGeometry<S> g{};
+  g.hip = {S(0), (right ? S(-1) : S(1)) * d.hip_offset_y, -d.hip_yaw_to_roll};
+  g.thigh = d.thigh;
+  g.shank = d.shank;
+  g.ankle_to_sole = {S(0), S(0), -d.ankle_to_sole};
+  g.hip_pitch_offset = d.roll_frame_x + d.roll_to_pitch_x;
+  g.axis_sign = right ? std::array<int, 6>{-1, -1, -1, -1, 1, 1} : std::array<int, 6>{-1, -1, 1, 1, -1, 1};
+  g.knee_bend = 1;
+  g.limits = l.of(side);
+  return g;
+}
+
+/// OP3 leg IK: the closed-form 6-DoF solution (hip offset included), checked
+/// and, if needed, corrected by Newton steps on the exact chain to 1e-12 m/rad
+/// (double). Holds its FK workspace, so use one instance per thread.
+template <class Scalar_> class LegIk {
+ public:
+  using Result = LegIkResult<Scalar_, LEG_DOF>;
+
+  explicit LegIk(Side side, const LegLimits<Scalar_>& l = {}, const LegDimensions<Scalar_>& d = {})
+      : model_(leg_geometry<Scalar_>(side, l, d)), closed_(six_dof_geometry<Scalar_>(side, l, d)) {}
+
+  /// X_TorsoSole: the target sole pose in the torso frame.
+  Result solve(const Pose<Scalar_>& X_TorsoSole, LegIkMode mode = LegIkMode::exact) noexcept {
+    using S = Scalar_;
+    Result seed = closed_.solve(X_TorsoSole, LegIkMode::nearest);  // finite, in limits
+    if (seed.status == LegIkStatus::invalid_input) {
+      seed.clamped = mode == LegIkMode::nearest;
+      return seed;
+    }
+    Result r = seed;
+    r.clamped = false;
+    if (seed.ok()) {
+      const S tol = std::max(S(1e-12), S(50) * std::numeric_limits<S>::epsilon());  // float: ~1 ulp of FK
+      const RefineResult<S> fit = newton_refine(model_, data_, X_TorsoSole, r.q, max_newton_steps, tol, tol);
+      r.status = fit.converged ? LegIkStatus::ok : LegIkStatus::too_far;  // only at the reach boundary
+      for (int k = 0; k < LEG_DOF && r.ok(); ++k)
+        if (!legkit::detail::snap_into(r.q(k), model_.q_lower(k), model_.q_upper(k), legkit::detail::limit_slack<S>())) {
+          r.status = LegIkStatus::joint_limit;
+          r.joint = k;
+        }
+      if (r.ok()) return r;
+    }
+    r.q = mode == LegIkMode::nearest ? seed.q : model_.clamp(Vec<S, LEG_DOF>::Zero());
+    r.clamped = mode == LegIkMode::nearest;
+    return r;
+  }
+
+  const Model<LegChain, Scalar_>& model() const noexcept { return model_; }
+  const SixDofLegIk<Scalar_>& closed_form() const noexcept { return closed_; }
+
+  int max_newton_steps = 4;  ///< two suffice from the 0.1 mm idealisation; assumed margin
+
+ private:
+  Model<LegChain, Scalar_> model_;
+  SixDofLegIk<Scalar_> closed_;
+  Data<LegChain, Scalar_> data_{};
+};
+
+}  // namespace legkit::op3
