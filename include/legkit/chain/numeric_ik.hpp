@@ -7,7 +7,6 @@
 
 #include "legkit/chain/ik_tasks.hpp"
 
-#include <Eigen/Cholesky>
 
 namespace legkit {
 
@@ -53,6 +52,33 @@ template <class Scalar_, int Dof> struct IkResult {
 };
 
 namespace detail {
+
+/// Solves A x = b for a symmetric positive definite A in place (Cholesky,
+/// plain loops: fixed size, no allocation, cheap to compile). Returns false
+/// if A is not positive definite.
+template <class S, int N> bool cholesky_solve(Mat<S, N, N>& A, Vec<S, N>& b) noexcept {
+  using std::sqrt;
+  for (int j = 0; j < N; ++j) {
+    S d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > S(0))) return false;
+    A(j, j) = sqrt(d);
+    for (int i = j + 1; i < N; ++i) {
+      S x = A(i, j);
+      for (int k = 0; k < j; ++k) x -= A(i, k) * A(j, k);
+      A(i, j) = x / A(j, j);
+    }
+  }
+  for (int i = 0; i < N; ++i) {  // L y = b
+    for (int k = 0; k < i; ++k) b(i) -= A(i, k) * b(k);
+    b(i) /= A(i, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {  // L^T x = y
+    for (int k = i + 1; k < N; ++k) b(i) -= A(k, i) * b(k);
+    b(i) /= A(i, i);
+  }
+  return true;
+}
 
 template <class S> struct StackError {
   S cost{};
@@ -148,9 +174,10 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
           b(k) = S(0);
         }
       }
-      Q dq = A.ldlt().solve(b);
+      Q dq = b;
+      const bool solved = detail::cholesky_solve(A, dq);
       const S step = dq.template lpNorm<Eigen::Infinity>();
-      if (!detail::is_finite(step)) {
+      if (!solved || !detail::is_finite(step)) {
         lambda *= S(10);
         continue;
       }

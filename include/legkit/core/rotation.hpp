@@ -5,7 +5,8 @@
 
 #include "legkit/core/scalar.hpp"
 
-#include <Eigen/Geometry>
+#include <Eigen/Geometry>  // cross products
+
 
 namespace legkit {
 
@@ -75,12 +76,31 @@ template <Axis A, class S> Vec3<S> rotate_vector(const Vec3<S>& v, const S& c, c
 }  // namespace detail
 
 /// The rotation vector w (axis times angle, |w| <= pi) with exp([w]x)·R_current
-/// = R_target, i.e. the error expressed in the frame both are given in.
+/// = R_target, i.e. the error expressed in the frame both are given in. The
+/// log map of SO(3), written out (no quaternion round trip), exact near 0 and pi.
 template <class Scalar_>
 Vec3<Scalar_> rotation_error(const Mat3<Scalar_>& R_target, const Mat3<Scalar_>& R_current) {
-  const Mat3<Scalar_> R_err = R_target * R_current.transpose();
-  const Eigen::AngleAxis<Scalar_> aa(R_err);
-  return aa.axis() * aa.angle();
+  using std::atan2; using std::sqrt;
+  using S = Scalar_;
+  const Mat3<S> R = R_target * R_current.transpose();
+  const Vec3<S> v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(a) n
+  const S sin2 = v.norm();                                                  // 2 sin(a)
+  const S cos2 = R.trace() - S(1);                                          // 2 cos(a)
+  const S angle = atan2(sin2, cos2);
+  if (cos2 > S(-1.9)) {  // a < ~172°: the skew part gives the axis robustly
+    const S scale = sin2 > S(8) * std::numeric_limits<S>::epsilon() ? angle / sin2 : S(0.5);
+    return v * scale;
+  }
+  // Near pi: n n^T = (R + R^T)/2 - cos(a) I, from its largest diagonal entry;
+  // the sign of the axis from the skew part.
+  const S c = cos2 / S(2);
+  const Mat3<S> B = (R + R.transpose()) / S(2) - c * Mat3<S>::Identity();
+  int k = 0;
+  if (B(1, 1) > B(k, k)) k = 1;
+  if (B(2, 2) > B(k, k)) k = 2;
+  Vec3<S> n = B.col(k) / sqrt(B(k, k) > S(0) ? B(k, k) : S(1));
+  if (n.dot(v) < S(0)) n = -n;
+  return n.normalized() * angle;
 }
 
 }  // namespace legkit
