@@ -87,8 +87,8 @@ TEST_CASE("MuJoCo FK of both FUmanoid legs equals legkit FK within 1e-9 m on 100
 TEST_CASE("the model's masses and whole-robot CoM are the library's") {
   const fumanoid::RobotGeometry<double> g{};
   sim::Simulation s(sim::fumanoid_description(g));
-  CHECK(s.model()->body_subtreemass[s.torso_body_id()] == doctest::Approx(fumanoid::total_mass(g)).epsilon(1e-12));
-  CHECK(fumanoid::total_mass(g) == doctest::Approx(4.8).epsilon(1e-12));  // thesis §4.1
+  CHECK(std::abs(s.model()->body_subtreemass[s.torso_body_id()] - fumanoid::total_mass(g)) < 1e-12);
+  CHECK(std::abs(fumanoid::total_mass(g) - 4.8) < 1e-12);  // thesis §4.1
   sim::FumanoidPoser poser(g);
   std::mt19937 rng(7);
   double worst = 0.0;
@@ -115,7 +115,7 @@ TEST_CASE("standing CoM about 0.35 m high (thesis §4.1), physics at >= 500 Hz, 
   s.reset(q);
   const double com_z = s.truth().p_World_com.z();
   MESSAGE("standing CoM height " << com_z << " m");
-  CHECK(com_z == doctest::Approx(0.35).epsilon(0.03));
+  CHECK(std::abs(com_z - 0.35) < 0.01);
   CHECK(1.0 / s.timestep() >= 500.0);
   for (int i = 0; i < 100; ++i) s.step();
   CHECK(std::isfinite(s.data()->qpos[2]));

@@ -52,8 +52,9 @@ RobotDescription op3_description(const WorldOptions& world) {
   r.joints.assign(names.begin(), names.end());
   r.torso_body = "body_link";
   r.foot_bodies = {"l_ank_roll_link", "r_ank_roll_link"};
-  // The sole below the ankle roll axis: foot box at z −0.0265, 4 mm half height.
-  r.p_Foot_sole = {Eigen::Vector3d(0.0, 0.0, -0.0305), Eigen::Vector3d(0.0, 0.0, -0.0305)};
+  // The sole point (legkit/robots/op3.hpp): below the crossing of the ankle
+  // axes, 0.0241 m ahead of the ankle-roll body origin, on the foot box's bottom face.
+  r.p_Foot_sole = {Eigen::Vector3d(0.0241, 0.0, -0.0305), Eigen::Vector3d(0.0241, 0.0, -0.0305)};
   r.command_resolution_rad = dynamixel_p2_resolution_rad;  // XM430, Protocol 2.0
   return r;
 }
