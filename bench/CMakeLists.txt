@@ -8,3 +8,10 @@ add_executable(legkit_bench ${legkit_bench_sources})
 target_include_directories(legkit_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(legkit_bench PRIVATE legkit::legkit legkit_warnings
   benchmark::benchmark benchmark::benchmark_main ${orocos_kdl_LIBRARIES})
+
+# A smoke run so the benchmarks cannot rot: every benchmark once, briefly.
+# (Figures come from a real run, see the README; this only checks they run.)
+if(LEGKIT_BUILD_TESTS)
+  add_test(NAME bench_smoke COMMAND legkit_bench --benchmark_min_time=0.0001)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
+endif()
