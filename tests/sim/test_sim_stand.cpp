@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <vector>
 
 using namespace legkit;
 using legkit::sim::JointVector;
@@ -119,4 +120,23 @@ TEST_CASE("one-frame command delay and a settable frame rate") {
   // With the delay, after frame 1 the servos still hold the initial command.
   CHECK(seen_at_second_frame(20) == doctest::Approx(stance(20)));
   CHECK(s.commanded()(20) == doctest::Approx(sim::quantise(0.01 * 99, sim::dynamixel_p1_resolution_rad)).epsilon(1e-9));
+}
+
+TEST_CASE("a frame period that is not a whole number of physics steps keeps the frame rate on average") {
+  sim::Simulation s(sim::fumanoid_description());
+  sim::FumanoidPoser poser;
+  const JointVector stance = poser.stance();
+  s.reset(stance);
+  std::vector<double> times;
+  auto controller = [&](const sim::Frame& f) -> JointVector {
+    times.push_back(f.time_s);
+    return stance;
+  };
+  sim::RunOptions opt;
+  opt.duration_s = 1.0;
+  opt.frame_rate_hz = 80.0;  // 12.5 steps of 1 ms
+  const sim::RunReport r = sim::run(s, controller, opt);
+  CHECK(r.frames == 80);
+  CHECK(r.physics_steps == 1000);
+  for (std::size_t k = 0; k < times.size(); ++k) CHECK(std::abs(times[k] - k / 80.0) <= 0.5e-3 + 1e-9);
 }

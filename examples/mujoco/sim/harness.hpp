@@ -82,8 +82,6 @@ RunReport run(Simulation& sim, C& controller, const RunOptions& options = {}) {
   using clock = std::chrono::steady_clock;
   RunReport report;
   const double t0 = sim.time();
-  const int steps_per_frame =
-      std::max(1, static_cast<int>(std::lround(1.0 / (options.frame_rate_hz * sim.timestep()))));
   const int n_frames = static_cast<int>(std::lround(options.duration_s * options.frame_rate_hz));
   std::unique_ptr<detail::CsvLog> log;
   if (!options.csv_path.empty()) log = std::make_unique<detail::CsvLog>(options.csv_path, sim);
@@ -133,11 +131,14 @@ RunReport run(Simulation& sim, C& controller, const RunOptions& options = {}) {
       report.fall_time_s = frame.time_s;
       if (options.stop_on_fall) break;
     }
-    for (int s = 0; s < steps_per_frame; ++s) {
+    // Step to the next frame's time; a frame period that is not a whole number
+    // of physics steps alternates between the neighbouring counts.
+    const double t_next = t0 + (k + 1) / options.frame_rate_hz - 0.5 * sim.timestep();
+    do {
       sim.step();
       ++report.physics_steps;
       if (options.after_step) options.after_step(sim);
-    }
+    } while (sim.time() < t_next);
   }
   report.wall_time_s = std::chrono::duration<double>(clock::now() - wall0).count();
   report.sim_time_s = sim.time() - t0;

@@ -3,6 +3,8 @@
 // quantisation. Part of the MuJoCo harness (examples/mujoco), not the library.
 #pragma once
 
+#include "legkit/robots/servo_units.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -50,9 +52,25 @@ constexpr ServoParams rx28() noexcept {
   return {3.25, 7.25, rx_compliance_slope_rad, 1.5e-3, 0.02, dynamixel_p1_resolution_rad};
 }
 
-/// The commanded angle as the servo receives it: rounded to the resolution.
+/// The servo's position register for a resolution (rad per tick), centred at
+/// q = 0, for the library's tick conversion (legkit/robots/servo_units.hpp).
+/// 1024 ticks: 0..1023; 4096: 0..4095.
+inline ServoJoint<double> servo_joint(double resolution_rad) noexcept {
+  ServoJoint<double> j;
+  const auto ticks = static_cast<std::int32_t>(std::lround(2.0 * std::numbers::pi / resolution_rad));
+  const bool p1 = std::abs(resolution_rad - dynamixel_p1_resolution_rad) < 1e-12;
+  j.resolution = {1.0 / resolution_rad, p1 ? 512 : ticks / 2, 0, p1 ? 1023 : ticks - 1};
+  j.lower = j.resolution.lowest;
+  j.upper = j.resolution.highest;
+  return j;
+}
+
+/// The commanded angle as the servo receives it: the nearest whole tick
+/// (through legkit::to_position, so also clamped to the servo's range).
 inline double quantise(double q_rad, double resolution_rad) noexcept {
-  return resolution_rad > 0.0 ? std::round(q_rad / resolution_rad) * resolution_rad : q_rad;
+  if (!(resolution_rad > 0.0)) return q_rad;
+  const ServoJoint<double> j = servo_joint(resolution_rad);
+  return to_radians(j, to_position(j, q_rad).position);
 }
 
 }  // namespace legkit::sim
