@@ -9,9 +9,14 @@ if(LEGKIT_BUILD_SIMULATION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/CMakeLi
   add_subdirectory(mujoco)
 endif()
 
-# The README's main demo, run by `cmake --workflow --preset demo`.
+# The README's main demo, run by `cmake --workflow --preset demo`: the
+# FUmanoid standing and swaying in MuJoCo, or the kinematics tour without it.
 if(NOT DEFINED LEGKIT_DEMO_TARGET)
-  set(LEGKIT_DEMO_TARGET kinematics_demo)
+  if(TARGET stand_sway_demo)
+    set(LEGKIT_DEMO_TARGET stand_sway_demo)
+  else()
+    set(LEGKIT_DEMO_TARGET kinematics_demo)
+  endif()
 endif()
 add_custom_target(demo COMMAND ${LEGKIT_DEMO_TARGET} USES_TERMINAL
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR} COMMENT "Running the legkit demo")
