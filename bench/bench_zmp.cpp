@@ -14,7 +14,7 @@ namespace {
 constexpr double kComHeight_m = 0.35;
 
 template <class T>
-Eigen::Matrix<T, Eigen::Dynamic, 1> referenceX() {
+Eigen::Matrix<T, Eigen::Dynamic, 1> reference_x() {
   std::vector<legkit::zmp::Footstep<T>> steps;
   for (int i = 0; i < 12; ++i) {
     legkit::zmp::Footstep<T> f;
@@ -23,7 +23,7 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> referenceX() {
     f.double_support_s = T(0.1);
     steps.push_back(f);
   }
-  const auto ref = legkit::zmp::sampleZmpReference(steps, T(0.005), T(2.0));
+  const auto ref = legkit::zmp::sample_zmp_reference(steps, T(0.005), T(2.0));
   return ref->col(1);  // the lateral axis: the larger ZMP swings
 }
 
@@ -33,7 +33,7 @@ void BM_ZmpPreviewStep(benchmark::State& state) {
   cfg.com_height_m = T(kComHeight_m);
   cfg.preview_s = T(0.005 * double(state.range(0)));
   const auto c = *legkit::zmp::PreviewController<T>::create(cfg);
-  const auto ref = referenceX<T>();
+  const auto ref = reference_x<T>();
   const Eigen::Index span = ref.size() - c.horizon() - 1;
   legkit::zmp::PreviewAxisState<T> s;
   s.reset(ref(0));

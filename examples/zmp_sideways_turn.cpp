@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "legkit/chain/biped.hpp"
@@ -27,7 +28,7 @@ using Q7 = legkit::Vec<double, fu::LEG_DOF>;
 // support (assumed, the thesis gives no split). Foot lift 2 cm (assumed).
 constexpr double kSingleSupport_s = 0.20, kDoubleSupport_s = 0.05, kLift_m = 0.02;
 constexpr double kDt_s = 0.005;  // Kajita 2003
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = legkit::pi_v<double>;
 
 struct Placement {  // a foot on the ground, world frame
   double x, y, yaw;
@@ -48,7 +49,7 @@ zmp::Footstep<double> footstep(const Placement& p, double ss, double ds) {
 
 // n_moves foot moves, the left foot first; move(k, side, placement) gives the k-th.
 template <class Move>
-Plan makePlan(const Placement& left0, const Placement& right0, int n_moves, Move move) {
+Plan make_plan(const Placement& left0, const Placement& right0, int n_moves, Move move) {
   Plan p;
   Placement feet[2] = {left0, right0};
   auto mid = [&] {
@@ -87,7 +88,7 @@ struct Sample {  // one row of the CSV
 
 // Foot poses at time t: the foot of footstep i+1 swings during the single support of
 // footstep i, linearly in x, y, yaw (thesis §6.3.2) and lifted on a sine.
-void feetAt(const Plan& plan, const std::vector<Placement>& moves_to, const Placement start[2],
+void feet_at(const Plan& plan, const std::vector<Placement>& moves_to, const Placement start[2],
             double t, Placement out[2], double z[2], int* support) {
   out[0] = start[0];
   out[1] = start[1];
@@ -117,7 +118,7 @@ void feetAt(const Plan& plan, const std::vector<Placement>& moves_to, const Plac
   }
 }
 
-legkit::Pose<double> poseW(double x, double y, double z, double yaw) {
+legkit::Pose<double> pose_w(double x, double y, double z, double yaw) {
   legkit::Pose<double> X;
   X.R = legkit::rot_z(yaw);
   X.p << x, y, z;
@@ -126,18 +127,18 @@ legkit::Pose<double> poseW(double x, double y, double z, double yaw) {
 
 // CoM IK for both feet: find the torso position (height and heading given) so that
 // the whole-body CoM equals c_target; each leg by the library's numeric IK.
-bool comIk(const Robot& robot, legkit::BipedData<fu::LegChain, double>& data,
+bool com_ik(const Robot& robot, legkit::BipedData<fu::LegChain, double>& data,
            const Placement feet[2], const double foot_z[2], const double c_target[2],
            double torso_z, double torso_yaw, double torso_xy[2], Q7 q[2], double com_real[3]) {
   const legkit::Model<fu::LegChain, double>* legs[2] = {&robot.left, &robot.right};
   legkit::Data<fu::LegChain, double>* leg_data[2] = {&data.left, &data.right};
   legkit::IkOptions<double> opt;
   for (int it = 0; it < 30; ++it) {
-    const legkit::Pose<double> X_WT = poseW(torso_xy[0], torso_xy[1], torso_z, torso_yaw);
+    const legkit::Pose<double> X_WT = pose_w(torso_xy[0], torso_xy[1], torso_z, torso_yaw);
     const legkit::Pose<double> X_TW = X_WT.inverse();
     for (int s = 0; s < 2; ++s) {
       legkit::PoseTask<double> task;
-      task.X_target = X_TW * poseW(feet[s].x, feet[s].y, foot_z[s], feet[s].yaw);
+      task.X_target = X_TW * pose_w(feet[s].x, feet[s].y, foot_z[s], feet[s].yaw);
       const auto r = legkit::solve_ik(*legs[s], *leg_data[s], q[s], opt, task);
       if (!r.ok()) {
         std::fprintf(stderr, "leg IK failed: %s\n", legkit::to_string(r.status));
@@ -165,13 +166,13 @@ struct Case {
 };
 
 template <class Move>
-Case makeCase(const std::string& name, int n_moves, Move move) {
+Case make_case(const std::string& name, int n_moves, Move move) {
   const double half = fu::LegDimensions<double>{}.hip_offset_y;
   Case c;
   c.name = name;
   c.start[0] = {0, half, 0};
   c.start[1] = {0, -half, 0};
-  c.plan = makePlan(c.start[0], c.start[1], n_moves, move);
+  c.plan = make_plan(c.start[0], c.start[1], n_moves, move);
   Placement feet[2] = {c.start[0], c.start[1]};
   for (int k = 0; k < n_moves; ++k) c.moves.push_back(feet[k % 2] = move(k, k % 2, feet[k % 2]));
   return c;
@@ -180,9 +181,9 @@ Case makeCase(const std::string& name, int n_moves, Move move) {
 // Runs one case; returns the samples (empty on failure).
 std::vector<Sample> run(const Case& c, const zmp::PreviewController<double>& pc,
                         const Robot& robot, double torso_z) {
-  const auto traj = zmp::generateComTrajectory(pc, c.plan.steps, 0.5);
+  const auto traj = zmp::generate_com_trajectory(pc, c.plan.steps, 0.5);
   if (!traj) {
-    std::fprintf(stderr, "%s: %s\n", c.name.c_str(), zmp::errorMessage(traj.error()));
+    std::fprintf(stderr, "%s: %s\n", c.name.c_str(), zmp::to_string(traj.error()));
     return {};
   }
   legkit::BipedData<fu::LegChain, double> data;
@@ -197,9 +198,9 @@ std::vector<Sample> run(const Case& c, const zmp::PreviewController<double>& pc,
       s.zl[a] = traj->zmp_m(k, a);
       s.com_target[a] = traj->com_m(k, a);
     }
-    feetAt(c.plan, c.moves, c.start, s.t, s.foot_pose, s.foot_z, &s.support);
+    feet_at(c.plan, c.moves, c.start, s.t, s.foot_pose, s.foot_z, &s.support);
     const double yaw = 0.5 * (s.foot_pose[0].yaw + s.foot_pose[1].yaw);  // torso heading
-    if (!comIk(robot, data, s.foot_pose, s.foot_z, s.com_target, torso_z, yaw, torso_xy, q,
+    if (!com_ik(robot, data, s.foot_pose, s.foot_z, s.com_target, torso_z, yaw, torso_xy, q,
                s.com_real))
       return {};
     s.torso[0] = torso_xy[0], s.torso[1] = torso_xy[1], s.torso[2] = yaw;
@@ -213,14 +214,15 @@ std::vector<Sample> run(const Case& c, const zmp::PreviewController<double>& pc,
       acc[a] = (out[k + 1].com_real[a] - 2 * out[k].com_real[a] + out[k - 1].com_real[a]) /
                (kDt_s * kDt_s);
     for (int a = 0; a < 2; ++a)
-      out[k].zm[a] = out[k].com_real[a] - out[k].com_real[2] * acc[a] / (9.80665 + acc[2]);
+      out[k].zm[a] =
+          out[k].com_real[a] - out[k].com_real[2] * acc[a] / (legkit::gravity_v<double> + acc[2]);
   }
   out.front().zm[0] = out.front().zr[0], out.front().zm[1] = out.front().zr[1];
   out.back().zm[0] = out.back().zr[0], out.back().zm[1] = out.back().zr[1];
   return out;
 }
 
-void writeCsv(const std::string& path, const std::vector<Sample>& v) {
+void write_csv(const std::string& path, const std::vector<Sample>& v) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return;
   std::fprintf(f, "t,zmp_ref_x,zmp_ref_y,zmp_lipm_x,zmp_lipm_y,zmp_body_x,zmp_body_y,com_x,com_y,"
@@ -304,20 +306,20 @@ std::vector<std::pair<int, Ramp>> ramps(const std::vector<Sample>& v) {
     while (e + 1 < v.size() && v[e + 1].support == v[k].support) ++e;
     if (e + 1 < v.size()) ++e;  // the touch-down sample closes the single support
     const int sup = v[k].support, sw = 1 - sup;
-    auto yT = [&](std::size_t i, int side) {  // foot y in the torso frame
+    auto y_torso = [&](std::size_t i, int side) {  // foot y in the torso frame
       const double dx = v[i].foot_pose[side].x - v[i].torso[0];
       const double dy = v[i].foot_pose[side].y - v[i].torso[1];
       return -std::sin(v[i].torso[2]) * dx + std::cos(v[i].torso[2]) * dy;
     };
-    Ramp r{yT(e, sw) - yT(k, sw), yT(e, sup) - yT(k, sup),
+    Ramp r{y_torso(e, sw) - y_torso(k, sw), y_torso(e, sup) - y_torso(k, sup),
            v[e].q[sw](fu::HIP_ROLL) - v[k].q[sw](fu::HIP_ROLL),
            v[e].q[sup](fu::HIP_ROLL) - v[k].q[sup](fu::HIP_ROLL),
            v[e].q[sw](fu::HIP_YAW) - v[k].q[sw](fu::HIP_YAW),
            v[e].q[sup](fu::HIP_YAW) - v[k].q[sup](fu::HIP_YAW), 0, 0};
     std::size_t n = e;  // start of the next single support (or the end)
     while (n + 1 < v.size() && v[n].support < 0) ++n;
-    r.d_swing_step = yT(n, sw) - yT(k, sw);
-    r.d_support_step = yT(n, sup) - yT(k, sup);
+    r.d_swing_step = y_torso(n, sw) - y_torso(k, sw);
+    r.d_support_step = y_torso(n, sup) - y_torso(k, sup);
     out.emplace_back(sw, r);
     k = n;
   }
@@ -344,19 +346,19 @@ int main(int argc, char** argv) {
   cfg.dt_s = kDt_s;
   cfg.com_height_m = z_c;
   const auto pc = zmp::PreviewController<double>::create(cfg);
-  if (!pc) return std::printf("%s\n", zmp::errorMessage(pc.error())), 1;
+  if (!pc) return std::printf("%s\n", zmp::to_string(pc.error())), 1;
   std::printf("preview: N = %d, G_i = %.3f, G_x = [%.1f %.2f %.4f]\n", pc->horizon(),
-              pc->gainIntegral(), pc->gainState()(0), pc->gainState()(1), pc->gainState()(2));
+              pc->gain_integral(), pc->gain_state()(0), pc->gain_state()(1), pc->gain_state()(2));
 
   const double half = fu::LegDimensions<double>{}.hip_offset_y;
   auto sideways = [&](double w) {  // walk left: left foot out by w, right foot follows
-    return makeCase("sideways", 10, [w](int, int, Placement p) {
+    return make_case("sideways", 10, [w](int, int, Placement p) {
       p.y += w;
       return p;
     });
   };
   auto turn = [&](double phi) {  // turn left in place about the stance mid-point
-    return makeCase("turn", 10, [phi, half](int k, int side, Placement) {
+    return make_case("turn", 10, [phi, half](int k, int side, Placement) {
       const double a = phi * double(k / 2 + 1);  // both feet reach a after each pair
       const double r = side == 0 ? half : -half;
       return Placement{-r * std::sin(a), r * std::cos(a), a};
@@ -364,10 +366,10 @@ int main(int argc, char** argv) {
   };
   const double w_plot = 0.04, phi_plot = 10.0 * kPi / 180.0;  // assumed mid-range values
   // Runs a case; the plotted one also goes to CSV and PNG. Empty on failure.
-  auto runCase = [&](const Case& c, bool write, const char* title) {
+  auto run_case = [&](const Case& c, bool write, const char* title) {
     std::vector<Sample> v = run(c, *pc, robot, torso_z);
     if (write && !v.empty()) {
-      writeCsv(dir + "/zmp_" + c.name + ".csv", v);
+      write_csv(dir + "/zmp_" + c.name + ".csv", v);
       plot(dir, c.name, title, c.name == "turn");
     }
     return v;
@@ -380,7 +382,7 @@ int main(int argc, char** argv) {
               "| HIP_ROLL per w [rad/m]: swing support | ZMP RMS LIPM / body [mm]\n");
   for (const double w : {0.02, 0.04, 0.06}) {
     const std::vector<Sample> v =
-        runCase(sideways(w), w == w_plot, "FUmanoid sideways walk, 4 cm steps, 4 steps/s");
+        run_case(sideways(w), w == w_plot, "FUmanoid sideways walk, 4 cm steps, 4 steps/s");
     if (v.empty()) return 1;
     const auto rs = ramps(v);
     double a[6] = {0, 0, 0, 0, 0, 0};
@@ -404,7 +406,7 @@ int main(int argc, char** argv) {
   for (const double deg : {5.0, 10.0, 20.0}) {
     const double phi = deg * kPi / 180.0;
     const std::vector<Sample> v =
-        runCase(turn(phi), phi == phi_plot, "FUmanoid turn in place, 10 deg per step, 4 steps/s");
+        run_case(turn(phi), phi == phi_plot, "FUmanoid turn in place, 10 deg per step, 4 steps/s");
     if (v.empty()) return 1;
     const auto rs = ramps(v);
     double ys = 0, yp = 0;

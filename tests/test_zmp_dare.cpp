@@ -31,7 +31,7 @@ namespace {
 using Mat4 = Eigen::Matrix4d;
 using Vec4 = Eigen::Vector4d;
 
-bool symmetricPositiveDefinite(const Mat4& P) {
+bool symmetric_positive_definite(const Mat4& P) {
   if ((P - P.transpose()).norm() > 1e-14 * P.norm()) return false;
   const Eigen::SelfAdjointEigenSolver<Mat4> es(P);
   return es.eigenvalues().minCoeff() > 0.0 && Eigen::LLT<Mat4>(P).info() == Eigen::Success;
@@ -44,7 +44,7 @@ struct Augmented {
   Eigen::Matrix<double, 4, 3> F;
   double R;
 };
-Augmented kajitaSystem(double dt, double zc, double qe, double r) {
+Augmented kajita_system(double dt, double zc, double qe, double r) {
   const double g = 9.80665;
   Eigen::Matrix3d A;
   A << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
@@ -65,7 +65,7 @@ Augmented kajitaSystem(double dt, double zc, double qe, double r) {
 
 // Plain fixed-point Riccati iteration P <- AᵀPA − AᵀPB(R+BᵀPB)⁻¹BᵀPA + Q (linear
 // convergence), a different method from the library's doubling algorithm.
-Mat4 fixedPointRiccati(const Augmented& s, int* iterations) {
+Mat4 fixed_point_riccati(const Augmented& s, int* iterations) {
   Mat4 P = s.Q;
   for (int k = 0; k < 2000000; ++k) {
     const double S = s.R + s.B.dot(P * s.B);
@@ -85,19 +85,19 @@ Mat4 fixedPointRiccati(const Augmented& s, int* iterations) {
 }  // namespace
 
 TEST_CASE("DARE: Kajita's augmented system, residual < 1e-9 relative, P SPD, stable loop") {
-  const Augmented s = kajitaSystem(0.005, 0.814, 1.0, 1e-6);
+  const Augmented s = kajita_system(0.005, 0.814, 1.0, 1e-6);
   const Eigen::Matrix<double, 1, 1> R = Eigen::Matrix<double, 1, 1>::Constant(s.R);
-  const auto sol = legkit::zmp::solveDare<double, 4, 1>(s.A, s.B, s.Q, R);
+  const auto sol = legkit::zmp::solve_dare<double, 4, 1>(s.A, s.B, s.Q, R);
   REQUIRE(sol.ok());
   MESSAGE("SDA iterations " << sol->iterations << ", relative residual " << sol->relative_residual);
   CHECK(sol->relative_residual < 1e-9);
-  // the residual recomputed here, independently of the library's dareResidual()
+  // the residual recomputed here, independently of the library's dare_residual()
   const Mat4& P = sol->P;
   const double S = s.R + s.B.dot(P * s.B);
   const Eigen::RowVector4d BtPA = s.B.transpose() * P * s.A;
   const Mat4 F = s.A.transpose() * P * s.A - BtPA.transpose() * BtPA / S + s.Q - P;
   CHECK(F.norm() / P.norm() < 1e-9);
-  CHECK(symmetricPositiveDefinite(P));
+  CHECK(symmetric_positive_definite(P));
   const Mat4 Ac = s.A - s.B * BtPA / S;
   CHECK(Ac.eigenvalues().cwiseAbs().maxCoeff() < 1.0);
 }
@@ -114,30 +114,30 @@ TEST_CASE("DARE: random stabilisable systems (seeded), residual and SPD") {
     const Mat4 Q = M * M.transpose() + 1e-3 * Mat4::Identity();
     Eigen::Matrix2d Rm;
     Rm << 1.0 + std::abs(n01(rng)), 0.1, 0.1, 0.5 + std::abs(n01(rng));
-    const auto sol = legkit::zmp::solveDare<double, 4, 2>(A, B, Q, Rm);
+    const auto sol = legkit::zmp::solve_dare<double, 4, 2>(A, B, Q, Rm);
     REQUIRE_MESSAGE(sol.ok(), "trial " << trial);
     CHECK(sol->relative_residual < 1e-9);
-    CHECK(legkit::zmp::dareResidual<double, 4, 2>(A, B, Q, Rm, sol->P) < 1e-9);
-    CHECK(symmetricPositiveDefinite(sol->P));
+    CHECK(legkit::zmp::dare_residual<double, 4, 2>(A, B, Q, Rm, sol->P) < 1e-9);
+    CHECK(symmetric_positive_definite(sol->P));
     ++solved;
   }
   CHECK(solved == 300);
 }
 
 TEST_CASE("DARE: bad input is an error value") {
-  const Augmented s = kajitaSystem(0.005, 0.814, 1.0, 1e-6);
+  const Augmented s = kajita_system(0.005, 0.814, 1.0, 1e-6);
   Eigen::Matrix<double, 1, 1> R = Eigen::Matrix<double, 1, 1>::Constant(0.0);
-  CHECK(legkit::zmp::solveDare<double, 4, 1>(s.A, s.B, s.Q, R).error() ==
+  CHECK(legkit::zmp::solve_dare<double, 4, 1>(s.A, s.B, s.Q, R).error() ==
         legkit::zmp::ZmpError::bad_weights);
   R(0) = 1e-6;
   Mat4 A = s.A;
   A(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  CHECK(legkit::zmp::solveDare<double, 4, 1>(A, s.B, s.Q, R).error() ==
+  CHECK(legkit::zmp::solve_dare<double, 4, 1>(A, s.B, s.Q, R).error() ==
         legkit::zmp::ZmpError::bad_weights);
   // not stabilisable: an unstable mode the input cannot reach
   Mat4 Au = Mat4::Identity() * 1.5;
   const Vec4 Bu(1, 0, 0, 0);
-  CHECK_FALSE(legkit::zmp::solveDare<double, 4, 1>(Au, Bu, Mat4::Identity(), R).ok());
+  CHECK_FALSE(legkit::zmp::solve_dare<double, 4, 1>(Au, Bu, Mat4::Identity(), R).ok());
 }
 
 TEST_CASE("Preview gains, Kajita 2003 setting: G_i, G_x, G_p against fixed-point Riccati") {
@@ -147,21 +147,21 @@ TEST_CASE("Preview gains, Kajita 2003 setting: G_i, G_x, G_p against fixed-point
   const auto pc = legkit::zmp::PreviewController<double>::create(cfg);
   REQUIRE(pc.ok());
   REQUIRE(pc->horizon() == 320);
-  const double Gi = pc->gainIntegral();
-  const Eigen::RowVector3d Gx = pc->gainState();
-  const Eigen::VectorXd& Gp = pc->gainPreview();
+  const double Gi = pc->gain_integral();
+  const Eigen::RowVector3d Gx = pc->gain_state();
+  const Eigen::VectorXd& Gp = pc->gain_preview();
   std::printf("Kajita setting: G_i = %.6f, G_x = [%.4f, %.4f, %.5f], G_p(1) = %.6f, "
               "G_p(N)/G_p(1) = %.3e, DARE residual %.2e (%d doublings)\n",
-              Gi, Gx(0), Gx(1), Gx(2), Gp(0), Gp(319) / Gp(0), pc->riccatiResidual(),
-              pc->riccatiIterations());
-  CHECK(pc->riccatiResidual() < 1e-9);
-  CHECK(symmetricPositiveDefinite(pc->riccati()));
+              Gi, Gx(0), Gx(1), Gx(2), Gp(0), Gp(319) / Gp(0), pc->riccati_residual(),
+              pc->riccati_iterations());
+  CHECK(pc->riccati_residual() < 1e-9);
+  CHECK(symmetric_positive_definite(pc->riccati()));
 
   // Independent: fixed-point Riccati iteration and the gain formulas of Katayama 1985
   // written out again here.
-  const Augmented s = kajitaSystem(0.005, 0.814, 1.0, 1e-6);
+  const Augmented s = kajita_system(0.005, 0.814, 1.0, 1e-6);
   int its = 0;
-  const Mat4 P = fixedPointRiccati(s, &its);
+  const Mat4 P = fixed_point_riccati(s, &its);
   REQUIRE(its > 0);
   MESSAGE("fixed-point Riccati converged in " << its << " iterations");
   CHECK((P - pc->riccati()).norm() / P.norm() < 1e-8);

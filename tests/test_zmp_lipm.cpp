@@ -22,14 +22,14 @@ float tol<float>() { return 2e-5f; }
 
 TEST_CASE_TEMPLATE("LIPM: free pendulum motion c = a·cosh(ωt) has its ZMP at the origin", T, float,
                    double) {
-  using legkit::zmp::zmpFromCom;
+  using legkit::zmp::zmp_from_com;
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> height(0.2, 1.0), amp(-0.2, 0.2), time(0.0, 1.0);
   for (int i = 0; i < 1000; ++i) {
     const double z_c = height(rng), a = amp(rng), t = time(rng);
     const double w = std::sqrt(9.80665 / z_c);
     const double c = a * std::cosh(w * t), cdd = a * w * w * std::cosh(w * t);
-    const T p = zmpFromCom<T>(T(c), T(cdd), T(z_c));
+    const T p = zmp_from_com<T>(T(c), T(cdd), T(z_c));
     CHECK(std::abs(p) <= tol<T>() * T(100) * (T(1) + std::abs(T(c))));
   }
 }
@@ -38,7 +38,7 @@ TEST_CASE_TEMPLATE("LIPM: per-axis formula keeps x and y apart (digest erratum: 
                    float, double) {
   using V2 = Eigen::Matrix<T, 2, 1>;
   const V2 c(T(0.1), T(-0.05)), cdd(T(1.0), T(0.0));
-  const V2 p = legkit::zmp::zmpFromCom(c, cdd, T(0.35));
+  const V2 p = legkit::zmp::zmp_from_com(c, cdd, T(0.35));
   CHECK(p.x() == doctest::Approx(0.1 - 0.35 / 9.80665).epsilon(1e-6));
   CHECK(p.y() == doctest::Approx(-0.05).epsilon(1e-6));  // ÿ = 0 leaves p_y = y
 }
@@ -61,7 +61,7 @@ TEST_CASE_TEMPLATE("cart-table: one step equals exact constant-jerk integration"
       CHECK(double(n(1)) == doctest::Approx(v1).epsilon(double(tol<T>())).scale(1.0));
       CHECK(double(n(2)) == doctest::Approx(a1).epsilon(double(tol<T>()) * 10).scale(1.0));
       // C·x is the LIPM formula
-      CHECK(m->zmp(n) == doctest::Approx(legkit::zmp::zmpFromCom(n(0), n(2), T(0.35))));
+      CHECK(m->zmp(n) == doctest::Approx(legkit::zmp::zmp_from_com(n(0), n(2), T(0.35))));
     }
   }
 }

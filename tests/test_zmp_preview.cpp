@@ -63,14 +63,14 @@ using legkit::zmp::ZmpError;
 // The FUmanoid's numbers from robots/fumanoid.hpp: CoM height in the nominal stance
 // (torso height above the sole plus the whole-body CoM in the torso frame, ≈ 0.35 m,
 // thesis §4), the sole rectangle and the hip spacing.
-double fumanoidComHeight() {
+double fumanoid_com_height() {
   const auto robot = legkit::fumanoid::make_robot<double>();
   legkit::BipedData<legkit::fumanoid::LegChain, double> data;
   const auto q = legkit::fumanoid::nominal_stance<double>();
   return legkit::fumanoid::stance_height<double>() +
          legkit::center_of_mass(robot, data, q, q).z();
 }
-const double kFumanoidComHeight_m = fumanoidComHeight();
+const double kFumanoidComHeight_m = fumanoid_com_height();
 const double kFootLength_m = legkit::fumanoid::LegDimensions<double>{}.foot_length;
 const double kFootWidth_m = legkit::fumanoid::LegDimensions<double>{}.foot_width;
 const double kHipHalfWidth_m = legkit::fumanoid::LegDimensions<double>{}.hip_offset_y;
@@ -85,8 +85,9 @@ struct Walk {
 // hip spacing; single support 0.3 s, double support 0.1 s (2.5 steps/s), 1 s standing
 // before and after. Every footstep is a real foot except the stance mid-points.
 template <class T>
-Walk<T> tenStepWalk(double step_m = 0.05, double yaw_per_step_rad = 5.0 * M_PI / 180.0,
-                    double t_ss = 0.3, double t_ds = 0.1) {
+Walk<T> ten_step_walk(double step_m = 0.05,
+                      double yaw_per_step_rad = 5.0 * legkit::pi_v<double> / 180.0,
+                      double t_ss = 0.3, double t_ds = 0.1) {
   Walk<T> w;
   const double half_width = kHipHalfWidth_m;
   double x = 0, y = 0, yaw = 0;
@@ -115,7 +116,7 @@ Walk<T> tenStepWalk(double step_m = 0.05, double yaw_per_step_rad = 5.0 * M_PI /
 }
 
 template <class T>
-bool insideFoot(const legkit::zmp::Footstep<T>& f, double px, double py, double margin) {
+bool inside_foot(const legkit::zmp::Footstep<T>& f, double px, double py, double margin) {
   const double c = std::cos(double(f.yaw_rad)), s = std::sin(double(f.yaw_rad));
   const double dx = px - double(f.p_W_foot_m.x()), dy = py - double(f.p_W_foot_m.y());
   const double u = c * dx + s * dy, v = -s * dx + c * dy;
@@ -123,7 +124,7 @@ bool insideFoot(const legkit::zmp::Footstep<T>& f, double px, double py, double 
 }
 
 template <class T>
-legkit::zmp::PreviewController<T> fumanoidController(double preview_s = 1.6) {
+legkit::zmp::PreviewController<T> fumanoid_controller(double preview_s = 1.6) {
   legkit::zmp::PreviewConfig<T> c;
   c.com_height_m = T(kFumanoidComHeight_m);
   c.preview_s = T(preview_s);
@@ -133,40 +134,40 @@ legkit::zmp::PreviewController<T> fumanoidController(double preview_s = 1.6) {
 }
 
 template <class T>
-double rmsTol();
+double rms_tol();
 template <>
-double rmsTol<double>() { return 5e-3; }
+double rms_tol<double>() { return 5e-3; }
 template <>
-double rmsTol<float>() { return 5e-3; }
+double rms_tol<float>() { return 5e-3; }
 }  // namespace
 
 TEST_CASE_TEMPLATE("ZMP reference: rests on the foot in single support, linear in between", T,
                    float, double) {
-  const Walk<T> w = tenStepWalk<T>();
-  REQUIRE(legkit::zmp::validateFootsteps(w.steps) == ZmpError::none);
+  const Walk<T> w = ten_step_walk<T>();
+  REQUIRE(legkit::zmp::validate_footsteps(w.steps) == ZmpError::none);
   const double dt = 0.005;
   double t0 = 0;
   for (std::size_t i = 0; i < w.steps.size(); ++i) {
     const auto& f = w.steps[i];
     const double ss = double(f.single_support_s), ds = double(f.double_support_s);
     for (double a : {0.01, 0.5, 0.99}) {
-      const auto p = legkit::zmp::zmpReferenceAt(w.steps, T(t0 + a * ss));
+      const auto p = legkit::zmp::zmp_reference_at(w.steps, T(t0 + a * ss));
       CHECK((p - f.p_W_foot_m).norm() < T(1e-5));
-      const auto ph = legkit::zmp::zmpPhaseAt(w.steps, T(t0 + a * ss));
+      const auto ph = legkit::zmp::zmp_phase_at(w.steps, T(t0 + a * ss));
       CHECK(ph.index == i);
       CHECK_FALSE(ph.double_support);
     }
     if (i + 1 < w.steps.size()) {
-      const auto mid = legkit::zmp::zmpReferenceAt(w.steps, T(t0 + ss + 0.5 * ds));
+      const auto mid = legkit::zmp::zmp_reference_at(w.steps, T(t0 + ss + 0.5 * ds));
       const auto expect = (f.p_W_foot_m + w.steps[i + 1].p_W_foot_m) / T(2);
       CHECK((mid - expect).norm() < T(1e-5));
     }
     t0 += ss + ds;
   }
   // sampled, padded, continuous: no jump larger than the steepest ramp allows
-  const auto ref = legkit::zmp::sampleZmpReference(w.steps, T(dt), T(0.5));
+  const auto ref = legkit::zmp::sample_zmp_reference(w.steps, T(dt), T(0.5));
   REQUIRE(ref.ok());
-  const double total = double(legkit::zmp::sequenceDuration(w.steps));
+  const double total = double(legkit::zmp::sequence_duration(w.steps));
   CHECK(ref->rows() == Eigen::Index(std::lround(total / dt)) + 100 + 1);  // 6.1 s + 0.5 s at 5 ms
   double max_jump = 0;
   for (Eigen::Index k = 1; k < ref->rows(); ++k)
@@ -175,52 +176,52 @@ TEST_CASE_TEMPLATE("ZMP reference: rests on the foot in single support, linear i
   CHECK((ref->row(ref->rows() - 1).transpose() - w.steps.back().p_W_foot_m).norm() < T(1e-6));
   // a ZMP offset in the foot frame turns with the foot
   legkit::zmp::Footstep<T> f;
-  f.yaw_rad = T(M_PI / 2);
-  const auto q = legkit::zmp::footstepZmp(f, Eigen::Matrix<T, 2, 1>(T(0.01), T(0)));
+  f.yaw_rad = T(legkit::pi_v<double> / 2);
+  const auto q = legkit::zmp::footstep_zmp(f, Eigen::Matrix<T, 2, 1>(T(0.01), T(0)));
   CHECK(std::abs(q.x()) < T(1e-6));
   CHECK(q.y() == doctest::Approx(0.01));
 }
 
 TEST_CASE_TEMPLATE("ZMP reference: bad footsteps are an error value", T, float, double) {
   std::vector<legkit::zmp::Footstep<T>> none;
-  CHECK(legkit::zmp::validateFootsteps(none) == ZmpError::bad_footsteps);
-  CHECK(legkit::zmp::sampleZmpReference(none, T(0.005)).error() == ZmpError::bad_footsteps);
+  CHECK(legkit::zmp::validate_footsteps(none) == ZmpError::bad_footsteps);
+  CHECK(legkit::zmp::sample_zmp_reference(none, T(0.005)).error() == ZmpError::bad_footsteps);
   std::array<legkit::zmp::Footstep<T>, 2> s{};
   s[0].single_support_s = T(-0.1);
-  CHECK(legkit::zmp::validateFootsteps(s) == ZmpError::bad_footsteps);
+  CHECK(legkit::zmp::validate_footsteps(s) == ZmpError::bad_footsteps);
   s[0].single_support_s = T(0.3);
   s[1].p_W_foot_m.x() = std::numeric_limits<T>::quiet_NaN();
-  CHECK(legkit::zmp::validateFootsteps(s) == ZmpError::bad_footsteps);
+  CHECK(legkit::zmp::validate_footsteps(s) == ZmpError::bad_footsteps);
   s[1].p_W_foot_m.x() = T(0);
-  CHECK(legkit::zmp::validateFootsteps(s) == ZmpError::none);
-  CHECK(legkit::zmp::sampleZmpReference(s, T(0)).error() == ZmpError::non_positive_sample_time);
-  const auto c = fumanoidController<T>(0.5);
-  CHECK(legkit::zmp::generateComTrajectory(c, none).error() == ZmpError::bad_footsteps);
+  CHECK(legkit::zmp::validate_footsteps(s) == ZmpError::none);
+  CHECK(legkit::zmp::sample_zmp_reference(s, T(0)).error() == ZmpError::non_positive_sample_time);
+  const auto c = fumanoid_controller<T>(0.5);
+  CHECK(legkit::zmp::generate_com_trajectory(c, none).error() == ZmpError::bad_footsteps);
 }
 
 TEST_CASE_TEMPLATE("Tracking: 10-step walk, LIPM ZMP of the CoM follows the reference", T, float,
                    double) {
-  const Walk<T> w = tenStepWalk<T>();
-  const auto c = fumanoidController<T>();
-  const auto traj = legkit::zmp::generateComTrajectory(c, w.steps, T(1.0));
+  const Walk<T> w = ten_step_walk<T>();
+  const auto c = fumanoid_controller<T>();
+  const auto traj = legkit::zmp::generate_com_trajectory(c, w.steps, T(1.0));
   REQUIRE(traj.ok());
   const double dt = double(traj->dt_s);
   double sq = 0, max_err = 0, worst_margin = 1;
   long ss_samples = 0;
   for (Eigen::Index k = 0; k < traj->size(); ++k) {
     // ZMP recomputed from the CoM trajectory by the LIPM formula p = c − (z_c/g)·c̈
-    const double px = double(legkit::zmp::zmpFromCom(traj->com_m(k, 0), traj->com_acc_mps2(k, 0),
+    const double px = double(legkit::zmp::zmp_from_com(traj->com_m(k, 0), traj->com_acc_mps2(k, 0),
                                                      T(kFumanoidComHeight_m)));
-    const double py = double(legkit::zmp::zmpFromCom(traj->com_m(k, 1), traj->com_acc_mps2(k, 1),
+    const double py = double(legkit::zmp::zmp_from_com(traj->com_m(k, 1), traj->com_acc_mps2(k, 1),
                                                      T(kFumanoidComHeight_m)));
     const double ex = px - double(traj->zmp_ref_m(k, 0)), ey = py - double(traj->zmp_ref_m(k, 1));
     sq += ex * ex + ey * ey;
     max_err = std::max(max_err, std::hypot(ex, ey));
-    const auto ph = legkit::zmp::zmpPhaseAt(w.steps, T(double(k) * dt));
+    const auto ph = legkit::zmp::zmp_phase_at(w.steps, T(double(k) * dt));
     if (!ph.double_support && w.is_foot[ph.index]) {
       ++ss_samples;
       const auto& f = w.steps[ph.index];
-      CHECK(insideFoot(f, px, py, 0.0));
+      CHECK(inside_foot(f, px, py, 0.0));
       const double cy = std::cos(double(f.yaw_rad)), sy = std::sin(double(f.yaw_rad));
       const double u = cy * (px - double(f.p_W_foot_m.x())) + sy * (py - double(f.p_W_foot_m.y()));
       const double v = -sy * (px - double(f.p_W_foot_m.x())) + cy * (py - double(f.p_W_foot_m.y()));
@@ -233,7 +234,7 @@ TEST_CASE_TEMPLATE("Tracking: 10-step walk, LIPM ZMP of the CoM follows the refe
               "worst margin to the sole edge in single support %.1f mm (%ld samples)\n",
               sizeof(T) == 4 ? "float" : "double", kFumanoidComHeight_m, rms * 1e3,
               max_err * 1e3, worst_margin * 1e3, ss_samples);
-  CHECK(rms < rmsTol<T>());
+  CHECK(rms < rms_tol<T>());
   CHECK(ss_samples >= 595);  // 10 single supports of 0.3 s at 5 ms
   CHECK(traj->com_m.allFinite());
   // the CoM ends at rest over the final stance point
@@ -251,20 +252,20 @@ TEST_CASE_TEMPLATE("Tracking: 10-step walk, LIPM ZMP of the CoM follows the refe
 TEST_CASE_TEMPLATE("Tracking at the thesis' cadence (4 steps/s, 0.05 s double support)", T, float,
                    double) {
   // Thesis §8: 4 steps/s. A faster shift of the ZMP; recorded, with the same RMS bound.
-  const Walk<T> w = tenStepWalk<T>(0.05, 0.0, 0.2, 0.05);
-  const auto c = fumanoidController<T>();
-  const auto traj = legkit::zmp::generateComTrajectory(c, w.steps, T(1.0));
+  const Walk<T> w = ten_step_walk<T>(0.05, 0.0, 0.2, 0.05);
+  const auto c = fumanoid_controller<T>();
+  const auto traj = legkit::zmp::generate_com_trajectory(c, w.steps, T(1.0));
   REQUIRE(traj.ok());
   const double rms =
       std::sqrt(double((traj->zmp_m - traj->zmp_ref_m).squaredNorm()) / double(traj->size()));
   std::printf("10-step walk at 4 steps/s (%s): ZMP RMS error %.3f mm\n",
               sizeof(T) == 4 ? "float" : "double", rms * 1e3);
-  CHECK(rms < rmsTol<T>());
+  CHECK(rms < rms_tol<T>());
 }
 
 TEST_CASE_TEMPLATE("Per-step call: bad input gives an error value, state unchanged, no NaN", T,
                    float, double) {
-  const auto c = fumanoidController<T>(0.5);
+  const auto c = fumanoid_controller<T>(0.5);
   const int N = c.horizon();
   Eigen::Matrix<T, Eigen::Dynamic, 1> win = Eigen::Matrix<T, Eigen::Dynamic, 1>::Constant(N + 1, T(0.02));
   legkit::zmp::PreviewAxisState<T> st;
@@ -302,18 +303,18 @@ TEST_CASE_TEMPLATE("Per-step call: bad input gives an error value, state unchang
   r = c.step(win, st);  // a good step afterwards works and moves towards the reference
   CHECK(r.ok());
   CHECK(r.com.allFinite());
-  // generateComTrajectory: NaN anywhere in the reference
+  // generate_com_trajectory: NaN anywhere in the reference
   Eigen::Matrix<T, Eigen::Dynamic, 2> ref = Eigen::Matrix<T, Eigen::Dynamic, 2>::Zero(50, 2);
   ref(17, 1) = std::numeric_limits<T>::quiet_NaN();
-  CHECK(legkit::zmp::generateComTrajectory(c, ref).error() == ZmpError::non_finite_reference);
-  CHECK(legkit::zmp::generateComTrajectory(c, ref.topRows(0)).error() == ZmpError::window_too_short);
+  CHECK(legkit::zmp::generate_com_trajectory(c, ref).error() == ZmpError::non_finite_reference);
+  CHECK(legkit::zmp::generate_com_trajectory(c, ref.topRows(0)).error() == ZmpError::window_too_short);
 }
 
 TEST_CASE_TEMPLATE("Per-step call does not allocate (operator new and Eigen malloc counted)", T,
                    float, double) {
-  const auto c = fumanoidController<T>();  // allocation allowed here
-  const Walk<T> w = tenStepWalk<T>();
-  const auto ref = legkit::zmp::sampleZmpReference(w.steps, T(0.005), T(2.0));
+  const auto c = fumanoid_controller<T>();  // allocation allowed here
+  const Walk<T> w = ten_step_walk<T>();
+  const auto ref = legkit::zmp::sample_zmp_reference(w.steps, T(0.005), T(2.0));
   REQUIRE(ref.ok());
   const Eigen::Matrix<T, Eigen::Dynamic, 2> r = *ref;  // column-major (x, y)
   const Eigen::Matrix<T, 2, Eigen::Dynamic> rt = r.transpose();  // rows (x, y): strided views

@@ -36,7 +36,7 @@ struct ComTrajectory {
 /// are given. Errors: non_finite_reference, window_too_short (empty reference),
 /// non_finite_state.
 template <class Scalar_>
-[[nodiscard]] Result<ComTrajectory<Scalar_>> generateComTrajectory(
+[[nodiscard]] Result<ComTrajectory<Scalar_>> generate_com_trajectory(
     const PreviewController<Scalar_>& controller,
     const Eigen::Ref<const Eigen::Matrix<std::type_identity_t<Scalar_>, Eigen::Dynamic, 2>>& zmp_ref_m,
     const PreviewAxisState<Scalar_>* start_x = nullptr,
@@ -79,18 +79,18 @@ template <class Scalar_>
   return out;
 }
 
-/// Samples the footstep sequence (zmpReferenceAt at the controller's dt), holds the
-/// final ZMP for settle_s more, and runs generateComTrajectory. Errors as there, plus
+/// Samples the footstep sequence (zmp_reference_at at the controller's dt), holds the
+/// final ZMP for settle_s more, and runs generate_com_trajectory. Errors as there, plus
 /// bad_footsteps.
 template <class Scalar_, FootstepRange Steps_>
   requires std::same_as<FootstepScalar<Steps_>, Scalar_>
-[[nodiscard]] Result<ComTrajectory<Scalar_>> generateComTrajectory(
+[[nodiscard]] Result<ComTrajectory<Scalar_>> generate_com_trajectory(
     const PreviewController<Scalar_>& controller, const Steps_& steps,
     std::type_identity_t<Scalar_> settle_s = Scalar_(0),
     const Eigen::Matrix<Scalar_, 2, 1>& p_Foot_zmp_m = Eigen::Matrix<Scalar_, 2, 1>::Zero()) {
-  auto ref = sampleZmpReference(steps, controller.model().dt_s, settle_s, p_Foot_zmp_m);
+  auto ref = sample_zmp_reference(steps, controller.model().dt_s, settle_s, p_Foot_zmp_m);
   if (!ref) return ref.error();
-  return generateComTrajectory(controller, *ref);
+  return generate_com_trajectory(controller, *ref);
 }
 
 }  // namespace legkit::zmp

@@ -17,13 +17,13 @@
 namespace legkit::zmp {
 
 /// The stabilising solution of a DARE and how it was obtained.
-/// Invariant (when returned by solveDare): P symmetric, finite, relative residual
+/// Invariant (when returned by solve_dare): P symmetric, finite, relative residual
 /// below the solver's acceptance bound.
 template <class Scalar_, int N_>
 struct DareSolution {
   Eigen::Matrix<Scalar_, N_, N_> P;
   int iterations = 0;
-  Scalar_ relative_residual = Scalar_(0);  ///< ‖F(P)‖_F / ‖P‖_F, see dareResidual()
+  Scalar_ relative_residual = Scalar_(0);  ///< ‖F(P)‖_F / ‖P‖_F, see dare_residual()
 };
 
 /// Options of the doubling iteration. Defaults: the iteration converges
@@ -40,7 +40,7 @@ struct DareOptions {
 
 /// Relative residual ‖AᵀPA − AᵀPB(R + BᵀPB)⁻¹BᵀPA + Q − P‖_F / max(‖P‖_F, tiny).
 template <class Scalar_, int N_, int M_>
-[[nodiscard]] Scalar_ dareResidual(const Eigen::Matrix<Scalar_, N_, N_>& A,
+[[nodiscard]] Scalar_ dare_residual(const Eigen::Matrix<Scalar_, N_, N_>& A,
                                    const Eigen::Matrix<Scalar_, N_, M_>& B,
                                    const Eigen::Matrix<Scalar_, N_, N_>& Q,
                                    const Eigen::Matrix<Scalar_, M_, M_>& R,
@@ -61,7 +61,7 @@ template <class Scalar_, int N_, int M_>
 /// H_k → P quadratically. Fixed-size, no allocation. Error values: bad_weights
 /// (R not positive definite, non-finite input), riccati_not_converged.
 template <class Scalar_, int N_, int M_>
-[[nodiscard]] Result<DareSolution<Scalar_, N_>> solveDare(
+[[nodiscard]] Result<DareSolution<Scalar_, N_>> solve_dare(
     const Eigen::Matrix<Scalar_, N_, N_>& A, const Eigen::Matrix<Scalar_, N_, M_>& B,
     const Eigen::Matrix<Scalar_, N_, N_>& Q, const Eigen::Matrix<Scalar_, M_, M_>& R,
     const DareOptions<Scalar_>& options = {}) noexcept {
@@ -94,7 +94,7 @@ template <class Scalar_, int N_, int M_>
       DareSolution<Scalar_, N_> sol;
       sol.P = Hk;
       sol.iterations = k;
-      sol.relative_residual = dareResidual<Scalar_, N_, M_>(A, B, Q, R, Hk);
+      sol.relative_residual = dare_residual<Scalar_, N_, M_>(A, B, Q, R, Hk);
       if (!(sol.relative_residual <= options.max_relative_residual))
         return ZmpError::riccati_not_converged;
       return sol;

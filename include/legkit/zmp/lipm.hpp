@@ -7,28 +7,26 @@
 
 #include <Eigen/Core>
 
+#include "legkit/core/scalar.hpp"
 #include "legkit/zmp/zmp_error.hpp"
 
 namespace legkit::zmp {
 
-/// Standard gravity [m/s²] (ISO 80000-3 / CGPM 1901). Default for every model here.
-template <class Scalar_>
-inline constexpr Scalar_ kStandardGravity_mps2 = Scalar_(9.80665);
-
 /// ZMP of one axis from the CoM position and acceleration of that axis:
-/// p = c − (z_c/g)·c̈ (digest §5.3, corrected form). No checks: callers own z_c > 0.
+/// p = c − (z_c/g)·c̈ (digest §5.3, corrected form); g defaults to standard gravity
+/// (legkit::gravity_v, core/scalar.hpp). No checks: callers own z_c > 0.
 template <class Scalar_>
-[[nodiscard]] constexpr Scalar_ zmpFromCom(Scalar_ c_m, Scalar_ c_ddot_mps2, Scalar_ z_c_m,
-                                           Scalar_ g_mps2 = kStandardGravity_mps2<Scalar_>) noexcept {
+[[nodiscard]] constexpr Scalar_ zmp_from_com(Scalar_ c_m, Scalar_ c_ddot_mps2, Scalar_ z_c_m,
+                                           Scalar_ g_mps2 = legkit::gravity_v<Scalar_>) noexcept {
   return c_m - (z_c_m / g_mps2) * c_ddot_mps2;
 }
 
 /// Both horizontal axes at once: p_xy = c_xy − (z_c/g)·c̈_xy.
 template <class DerivedC, class DerivedA>
-[[nodiscard]] Eigen::Matrix<typename DerivedC::Scalar, 2, 1> zmpFromCom(
+[[nodiscard]] Eigen::Matrix<typename DerivedC::Scalar, 2, 1> zmp_from_com(
     const Eigen::MatrixBase<DerivedC>& c_xy_m, const Eigen::MatrixBase<DerivedA>& c_ddot_xy_mps2,
     typename DerivedC::Scalar z_c_m,
-    typename DerivedC::Scalar g_mps2 = kStandardGravity_mps2<typename DerivedC::Scalar>) noexcept {
+    typename DerivedC::Scalar g_mps2 = legkit::gravity_v<typename DerivedC::Scalar>) noexcept {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedC, 2);
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(DerivedA, 2);
   return c_xy_m - (z_c_m / g_mps2) * c_ddot_xy_mps2;
@@ -54,7 +52,7 @@ struct CartTableModel {
   /// Checks the arguments and builds A, B, C. Error values: non_positive_sample_time,
   /// non_positive_com_height, non_positive_gravity.
   [[nodiscard]] static Result<CartTableModel> create(
-      Scalar dt_s, Scalar z_c_m, Scalar g_mps2 = kStandardGravity_mps2<Scalar>) {
+      Scalar dt_s, Scalar z_c_m, Scalar g_mps2 = legkit::gravity_v<Scalar>) {
     using std::isfinite;
     if (!(isfinite(dt_s) && dt_s > Scalar(0))) return ZmpError::non_positive_sample_time;
     if (!(isfinite(z_c_m) && z_c_m > Scalar(0))) return ZmpError::non_positive_com_height;

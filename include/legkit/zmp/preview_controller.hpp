@@ -20,7 +20,7 @@ template <class Scalar_>
 struct PreviewConfig {
   Scalar_ dt_s = Scalar_(0.005);            ///< sample time (Kajita 2003)
   Scalar_ com_height_m = Scalar_(0);        ///< z_c, constant CoM height; must be set
-  Scalar_ gravity_mps2 = kStandardGravity_mps2<Scalar_>;
+  Scalar_ gravity_mps2 = legkit::gravity_v<Scalar_>;
   Scalar_ weight_zmp_error = Scalar_(1);    ///< Q_e (Kajita 2003)
   Scalar_ weight_state = Scalar_(0);        ///< Q_x on Δx, times identity (Kajita 2003: 0)
   Scalar_ weight_jerk = Scalar_(1e-6);      ///< R on Δu (Kajita 2003)
@@ -100,7 +100,7 @@ class PreviewController {
     Ft.bottomRows<3>() = m.A;
     const Vec4 It = Vec4::UnitX();
 
-    const auto dare = solveDare<double, 4, 1>(At, Bt, Qt, Rt);
+    const auto dare = solve_dare<double, 4, 1>(At, Bt, Qt, Rt);
     if (!dare) return dare.error();
     const Mat4& P = dare->P;
     const double s_inv = 1.0 / (r + Bt.dot(P * Bt));
@@ -175,15 +175,15 @@ class PreviewController {
   }
 
   [[nodiscard]] int horizon() const noexcept { return int(Gp_.size()); }
-  [[nodiscard]] Scalar gainIntegral() const noexcept { return Gi_; }                  ///< G_i
-  [[nodiscard]] const Eigen::Matrix<Scalar, 1, 3>& gainState() const noexcept { return Gx_; }  ///< G_x
+  [[nodiscard]] Scalar gain_integral() const noexcept { return Gi_; }                  ///< G_i
+  [[nodiscard]] const Eigen::Matrix<Scalar, 1, 3>& gain_state() const noexcept { return Gx_; }  ///< G_x
   /// G_p(1..N) stored at indices 0..N−1. Note G_p(1) = −G_i.
-  [[nodiscard]] const VectorX& gainPreview() const noexcept { return Gp_; }
+  [[nodiscard]] const VectorX& gain_preview() const noexcept { return Gp_; }
   [[nodiscard]] const CartTableModel<Scalar>& model() const noexcept { return model_; }
   /// Riccati solution of the augmented 4×4 system, in double, and its quality.
   [[nodiscard]] const Eigen::Matrix<double, 4, 4>& riccati() const noexcept { return P_; }
-  [[nodiscard]] double riccatiResidual() const noexcept { return dare_residual_; }
-  [[nodiscard]] int riccatiIterations() const noexcept { return dare_iterations_; }
+  [[nodiscard]] double riccati_residual() const noexcept { return dare_residual_; }
+  [[nodiscard]] int riccati_iterations() const noexcept { return dare_iterations_; }
 
  private:
   PreviewController() = default;

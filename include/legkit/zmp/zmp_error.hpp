@@ -24,7 +24,7 @@ enum class ZmpError {
 };
 
 /// Short human-readable reason, for logs and test messages.
-[[nodiscard]] constexpr const char* errorMessage(ZmpError e) noexcept {
+[[nodiscard]] constexpr const char* to_string(ZmpError e) noexcept {
   switch (e) {
     case ZmpError::none: return "ok";
     case ZmpError::non_positive_com_height: return "CoM height z_c must be finite and > 0";

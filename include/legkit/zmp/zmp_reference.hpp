@@ -44,7 +44,7 @@ using FootstepScalar = typename std::ranges::range_value_t<Range_>::Scalar;
 
 namespace detail {
 template <FootstepRange Range_>
-[[nodiscard]] std::span<const Footstep<FootstepScalar<Range_>>> footstepSpan(const Range_& r) noexcept {
+[[nodiscard]] std::span<const Footstep<FootstepScalar<Range_>>> footstep_span(const Range_& r) noexcept {
   return {std::ranges::data(r), std::ranges::size(r)};
 }
 }  // namespace detail
@@ -61,10 +61,10 @@ struct ZmpPhase {
 /// none, or bad_footsteps if the sequence is empty, a pose or duration is not finite,
 /// or a duration is negative.
 template <FootstepRange Steps_>
-[[nodiscard]] ZmpError validateFootsteps(const Steps_& steps_in) noexcept {
+[[nodiscard]] ZmpError validate_footsteps(const Steps_& steps_in) noexcept {
   using std::isfinite;
   using Scalar_ = FootstepScalar<Steps_>;
-  const auto steps = detail::footstepSpan(steps_in);
+  const auto steps = detail::footstep_span(steps_in);
   if (steps.empty()) return ZmpError::bad_footsteps;
   for (const auto& s : steps) {
     if (!s.p_W_foot_m.allFinite() || !isfinite(s.yaw_rad) || !isfinite(s.single_support_s) ||
@@ -78,9 +78,9 @@ template <FootstepRange Steps_>
 /// Time from the start until the ZMP reaches the last footstep, plus that step's
 /// single support time (the last double support is not counted).
 template <FootstepRange Steps_>
-[[nodiscard]] FootstepScalar<Steps_> sequenceDuration(const Steps_& steps_in) noexcept {
+[[nodiscard]] FootstepScalar<Steps_> sequence_duration(const Steps_& steps_in) noexcept {
   using Scalar_ = FootstepScalar<Steps_>;
-  const auto steps = detail::footstepSpan(steps_in);
+  const auto steps = detail::footstep_span(steps_in);
   Scalar_ t = Scalar_(0);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     t += steps[i].single_support_s;
@@ -90,12 +90,12 @@ template <FootstepRange Steps_>
 }
 
 /// Phase at time t_s (t < 0 counts as the start, t past the end as the last footstep).
-/// Linear in the number of steps; precondition: validateFootsteps(steps) == none.
+/// Linear in the number of steps; precondition: validate_footsteps(steps) == none.
 template <FootstepRange Steps_>
-[[nodiscard]] ZmpPhase<FootstepScalar<Steps_>> zmpPhaseAt(const Steps_& steps_in,
+[[nodiscard]] ZmpPhase<FootstepScalar<Steps_>> zmp_phase_at(const Steps_& steps_in,
                                                           FootstepScalar<Steps_> t_s) noexcept {
   using Scalar_ = FootstepScalar<Steps_>;
-  const auto steps = detail::footstepSpan(steps_in);
+  const auto steps = detail::footstep_span(steps_in);
   ZmpPhase<Scalar_> ph;
   if (steps.empty()) return ph;
   Scalar_ t0 = Scalar_(0);
@@ -117,7 +117,7 @@ template <FootstepRange Steps_>
 /// ZMP point of one footstep: sole centre plus an offset given in the foot frame
 /// (x forward along the foot's yaw, y left), e.g. to put the ZMP slightly inside.
 template <class Scalar_>
-[[nodiscard]] Eigen::Matrix<Scalar_, 2, 1> footstepZmp(
+[[nodiscard]] Eigen::Matrix<Scalar_, 2, 1> footstep_zmp(
     const Footstep<Scalar_>& s, const Eigen::Matrix<Scalar_, 2, 1>& p_Foot_zmp_m) noexcept {
   using std::cos;
   using std::sin;
@@ -128,41 +128,41 @@ template <class Scalar_>
   return p;
 }
 
-/// The reference ZMP in the world frame at time t_s [m]. p_Foot_zmp_m: see footstepZmp.
+/// The reference ZMP in the world frame at time t_s [m]. p_Foot_zmp_m: see footstep_zmp.
 template <FootstepRange Steps_, class Scalar_ = FootstepScalar<Steps_>>
-[[nodiscard]] Eigen::Matrix<Scalar_, 2, 1> zmpReferenceAt(
+[[nodiscard]] Eigen::Matrix<Scalar_, 2, 1> zmp_reference_at(
     const Steps_& steps_in, std::type_identity_t<Scalar_> t_s,
     const Eigen::Matrix<Scalar_, 2, 1>& p_Foot_zmp_m = Eigen::Matrix<Scalar_, 2, 1>::Zero()) noexcept {
-  const auto steps = detail::footstepSpan(steps_in);
+  const auto steps = detail::footstep_span(steps_in);
   if (steps.empty()) return Eigen::Matrix<Scalar_, 2, 1>::Zero();
-  const ZmpPhase<Scalar_> ph = zmpPhaseAt(steps, t_s);
-  const Eigen::Matrix<Scalar_, 2, 1> a = footstepZmp(steps[ph.index], p_Foot_zmp_m);
+  const ZmpPhase<Scalar_> ph = zmp_phase_at(steps, t_s);
+  const Eigen::Matrix<Scalar_, 2, 1> a = footstep_zmp(steps[ph.index], p_Foot_zmp_m);
   if (!ph.double_support) return a;
-  const Eigen::Matrix<Scalar_, 2, 1> b = footstepZmp(steps[ph.index + 1], p_Foot_zmp_m);
+  const Eigen::Matrix<Scalar_, 2, 1> b = footstep_zmp(steps[ph.index + 1], p_Foot_zmp_m);
   return a + ph.ramp * (b - a);
 }
 
 /// Offline helper (allocates): the reference sampled at k·dt for k = 0 .. K−1, with
-/// K = ceil(sequenceDuration / dt) + ceil(pad_s / dt) + 1; padded samples hold the
+/// K = ceil(sequence_duration / dt) + ceil(pad_s / dt) + 1; padded samples hold the
 /// last footstep's ZMP. Rows are samples, columns (x, y). Errors: bad_footsteps,
 /// non_positive_sample_time.
 template <FootstepRange Steps_, class Scalar_ = FootstepScalar<Steps_>>
-[[nodiscard]] Result<Eigen::Matrix<Scalar_, Eigen::Dynamic, 2>> sampleZmpReference(
+[[nodiscard]] Result<Eigen::Matrix<Scalar_, Eigen::Dynamic, 2>> sample_zmp_reference(
     const Steps_& steps_in, std::type_identity_t<Scalar_> dt_s,
     std::type_identity_t<Scalar_> pad_s = Scalar_(0),
     const Eigen::Matrix<Scalar_, 2, 1>& p_Foot_zmp_m = Eigen::Matrix<Scalar_, 2, 1>::Zero()) {
-  const auto steps = detail::footstepSpan(steps_in);
-  if (const ZmpError e = validateFootsteps(steps); e != ZmpError::none) return e;
+  const auto steps = detail::footstep_span(steps_in);
+  if (const ZmpError e = validate_footsteps(steps); e != ZmpError::none) return e;
   if (!(std::isfinite(dt_s) && dt_s > Scalar_(0))) return ZmpError::non_positive_sample_time;
   if (!(std::isfinite(pad_s) && pad_s >= Scalar_(0))) return ZmpError::bad_horizon;
   // 1e-3 of a sample absorbs rounding of the durations (0.005f is not 0.005)
-  const double k_main = std::ceil(double(sequenceDuration(steps)) / double(dt_s) - 1e-3);
+  const double k_main = std::ceil(double(sequence_duration(steps)) / double(dt_s) - 1e-3);
   const double k_pad = std::ceil(double(pad_s) / double(dt_s) - 1e-3);
   if (k_main + k_pad > 1e8) return ZmpError::bad_horizon;
   const Eigen::Index K = Eigen::Index(k_main + k_pad) + 1;
   Eigen::Matrix<Scalar_, Eigen::Dynamic, 2> ref(K, 2);
   for (Eigen::Index k = 0; k < K; ++k)
-    ref.row(k) = zmpReferenceAt(steps, Scalar_(k) * dt_s, p_Foot_zmp_m).transpose();
+    ref.row(k) = zmp_reference_at(steps, Scalar_(k) * dt_s, p_Foot_zmp_m).transpose();
   return ref;
 }
 
