@@ -1,10 +1,12 @@
 // Offline ZMP work of thesis §6.3.2 (digest §5.2, §5.3), reproduced for the FUmanoid:
 // footsteps -> ZMP reference -> CoM trajectory (preview control) -> torso position so
-// that the whole-body CoM equals the CoM target (CoM IK, both feet) -> leg joints.
-// Writes zmp_<case>.csv and, if gnuplot exists, zmp_<case>.png (else the .gp script),
+// that the whole-body CoM equals the CoM target (CoM IK, both feet; each leg by the
+// geometric IK of thesis §5.1) -> leg joints. Writes zmp_<case>.csv, zmp_<case>.gp and,
+// if gnuplot exists, zmp_<case>.png into output_dir (default: the current directory),
 // and prints the linear-ramp parameters of the lateral and turn oscillators.
 //
 //   build/<dir>/examples/zmp_sideways_turn [output_dir]
+//   build/release/examples/zmp_sideways_turn docs/img   # the committed PNGs (repo root)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +16,7 @@
 #include <vector>
 
 #include "legkit/chain/biped.hpp"
-#include "legkit/chain/numeric_ik.hpp"
+#include "legkit/ik/fumanoid_leg_ik.hpp"
 #include "legkit/robots/fumanoid.hpp"
 #include "legkit/zmp/com_trajectory.hpp"
 
@@ -23,6 +25,11 @@ namespace fu = legkit::fumanoid;
 namespace zmp = legkit::zmp;
 using Robot = legkit::Biped<fu::LegChain, double>;
 using Q7 = legkit::Vec<double, fu::LEG_DOF>;
+
+struct Kinematics {  // the whole robot for the CoM, the geometric IK for each leg
+  Robot robot;
+  fu::LegIk<double> leg_ik[2];  // left, right
+};
 
 // Timing: 4 steps/s as in the thesis' results (§8); 20 % of each step in double
 // support (assumed, the thesis gives no split). Foot lift 2 cm (assumed).
@@ -126,32 +133,32 @@ legkit::Pose<double> pose_w(double x, double y, double z, double yaw) {
 }
 
 // CoM IK for both feet: find the torso position (height and heading given) so that
-// the whole-body CoM equals c_target; each leg by the library's numeric IK.
-bool com_ik(const Robot& robot, legkit::BipedData<fu::LegChain, double>& data,
-           const Placement feet[2], const double foot_z[2], const double c_target[2],
-           double torso_z, double torso_yaw, double torso_xy[2], Q7 q[2], double com_real[3]) {
-  const legkit::Model<fu::LegChain, double>* legs[2] = {&robot.left, &robot.right};
-  legkit::Data<fu::LegChain, double>* leg_data[2] = {&data.left, &data.right};
-  legkit::IkOptions<double> opt;
+// the whole-body CoM equals c_target. Each leg by the geometric leg IK of thesis §5.1
+// (closed form, HIP_PITCH and FOOT_PITCH held at 0, the sole level); the torso by a
+// fixed-point iteration on center_of_mass(): the CoM follows the torso with a gain
+// below 1 (the feet stay put), so adding the CoM error to the torso contracts.
+bool com_ik(const Kinematics& kin, legkit::BipedData<fu::LegChain, double>& data,
+            const Placement feet[2], const double foot_z[2], const double c_target[2],
+            double torso_z, double torso_yaw, double torso_xy[2], Q7 q[2], double com_real[3]) {
   for (int it = 0; it < 30; ++it) {
     const legkit::Pose<double> X_WT = pose_w(torso_xy[0], torso_xy[1], torso_z, torso_yaw);
     const legkit::Pose<double> X_TW = X_WT.inverse();
     for (int s = 0; s < 2; ++s) {
-      legkit::PoseTask<double> task;
-      task.X_target = X_TW * pose_w(feet[s].x, feet[s].y, foot_z[s], feet[s].yaw);
-      const auto r = legkit::solve_ik(*legs[s], *leg_data[s], q[s], opt, task);
+      const legkit::Vec3<double> p_TorsoSole =
+          X_TW * legkit::Vec3<double>(feet[s].x, feet[s].y, foot_z[s]);
+      const auto r = kin.leg_ik[s].solve_torso(p_TorsoSole, feet[s].yaw - torso_yaw);
       if (!r.ok()) {
         std::fprintf(stderr, "leg IK failed: %s\n", legkit::to_string(r.status));
         return false;
       }
       q[s] = r.q;
     }
-    const legkit::Vec3<double> c_T = legkit::center_of_mass(robot, data, q[0], q[1]);
+    const legkit::Vec3<double> c_T = legkit::center_of_mass(kin.robot, data, q[0], q[1]);
     const legkit::Vec3<double> c_W = X_WT * c_T;
     const double ex = c_target[0] - c_W.x(), ey = c_target[1] - c_W.y();
     com_real[0] = c_W.x(), com_real[1] = c_W.y(), com_real[2] = c_W.z();
     if (std::hypot(ex, ey) < 1e-7) return true;
-    torso_xy[0] += ex;  // the CoM follows the torso with a gain below 1: contraction
+    torso_xy[0] += ex;
     torso_xy[1] += ey;
   }
   std::fprintf(stderr, "CoM IK did not converge\n");
@@ -180,7 +187,7 @@ Case make_case(const std::string& name, int n_moves, Move move) {
 
 // Runs one case; returns the samples (empty on failure).
 std::vector<Sample> run(const Case& c, const zmp::PreviewController<double>& pc,
-                        const Robot& robot, double torso_z) {
+                        const Kinematics& kin, double torso_z) {
   const auto traj = zmp::generate_com_trajectory(pc, c.plan.steps, 0.5);
   if (!traj) {
     std::fprintf(stderr, "%s: %s\n", c.name.c_str(), zmp::to_string(traj.error()));
@@ -200,8 +207,8 @@ std::vector<Sample> run(const Case& c, const zmp::PreviewController<double>& pc,
     }
     feet_at(c.plan, c.moves, c.start, s.t, s.foot_pose, s.foot_z, &s.support);
     const double yaw = 0.5 * (s.foot_pose[0].yaw + s.foot_pose[1].yaw);  // torso heading
-    if (!com_ik(robot, data, s.foot_pose, s.foot_z, s.com_target, torso_z, yaw, torso_xy, q,
-               s.com_real))
+    if (!com_ik(kin, data, s.foot_pose, s.foot_z, s.com_target, torso_z, yaw, torso_xy, q,
+                s.com_real))
       return {};
     s.torso[0] = torso_xy[0], s.torso[1] = torso_xy[1], s.torso[2] = yaw;
     s.q[0] = q[0], s.q[1] = q[1];
@@ -329,12 +336,12 @@ std::vector<std::pair<int, Ramp>> ramps(const std::vector<Sample>& v) {
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : ".";
-  // Thesis §5.1: HIP_PITCH and FOOT_PITCH stay constant, the parallelograms keep the
-  // sole level; pinning their limits at 0 makes the numeric IK do the same.
-  fu::RobotGeometry<double> geo;
-  geo.leg_limits.hip_pitch = {0.0, 0.0};
-  geo.leg_limits.foot_pitch = {0.0, 0.0};
-  const Robot robot = fu::make_robot<double>(geo);
+  // The default FUmanoid; the leg IK holds HIP_PITCH and FOOT_PITCH at 0 (thesis §5.1).
+  const fu::RobotGeometry<double> geo;
+  const Kinematics kin{fu::make_robot<double>(geo),
+                       {fu::LegIk<double>(fu::Side::left, geo.dimensions, geo.leg_limits),
+                        fu::LegIk<double>(fu::Side::right, geo.dimensions, geo.leg_limits)}};
+  const Robot& robot = kin.robot;
   const double torso_z = fu::stance_height<double>();  // sole at z = 0
   legkit::BipedData<fu::LegChain, double> d0;
   const Q7 q0 = fu::nominal_stance<double>();
@@ -367,7 +374,7 @@ int main(int argc, char** argv) {
   const double w_plot = 0.04, phi_plot = 10.0 * kPi / 180.0;  // assumed mid-range values
   // Runs a case; the plotted one also goes to CSV and PNG. Empty on failure.
   auto run_case = [&](const Case& c, bool write, const char* title) {
-    std::vector<Sample> v = run(c, *pc, robot, torso_z);
+    std::vector<Sample> v = run(c, *pc, kin, torso_z);
     if (write && !v.empty()) {
       write_csv(dir + "/zmp_" + c.name + ".csv", v);
       plot(dir, c.name, title, c.name == "turn");
