@@ -335,3 +335,33 @@ TEST_CASE_TEMPLATE("FUmanoid IK edge cases: straight leg, highest sole, reach bo
     CHECK((X1.p - ik_wide.p_TorsoHip() - p).norm() <= Tol<S>::pos);
   }
 }
+
+// ---- The README example (docs/readme-ik.md), compiled here ----------------
+namespace readme {
+struct Servos {
+  Vec<double, 7> last{};
+  void send(const Vec<double, 7>& q) { last = q; }
+};
+inline int fumanoid_example(Servos& servos) {
+  using namespace legkit::fumanoid;
+  const LegIk<double> left_ik(Side::left);               // default LegDimensions, LegLimits
+  const Vec3<double> p_HipSole(0.01, 0.0, -0.26);        // sole 1 cm ahead, 26 cm below the hip
+  LegIkOptions<double> options;
+  options.mode = legkit::LegIkMode::nearest;             // always get a safe target
+  const auto r = left_ik.solve(p_HipSole, /*yaw=*/0.1, options);
+  if (r.ok()) {
+    servos.send(r.q);                                    // HIP_YAW .. FOOT_ROLL, inside the limits
+  } else if (r.clamped) {
+    servos.send(r.q);                                    // nearest reachable; to_string(r.status) says why
+    return 1;
+  }
+  return 0;
+}
+}  // namespace readme
+
+TEST_CASE("README example: FUmanoid") {
+  readme::Servos servos;
+  CHECK(readme::fumanoid_example(servos) == 0);
+  CHECK(servos.last(HIP_YAW) == doctest::Approx(0.1));
+  CHECK(servos.last(FOOT_ROLL) == doctest::Approx(-servos.last(HIP_ROLL)));
+}

@@ -293,3 +293,21 @@ TEST_CASE("README example: OP3") {
   CHECK(readme::op3_example(servos) == 0);
   CHECK(servos.last(op3::KNEE) > 0.5);
 }
+
+TEST_CASE_TEMPLATE("OP3 closed form alone (no chain check) is exact on the OP3's chain", S, float, double) {
+  op3::LegIk<S> ik(op3::Side::left);
+  ik.check_on_chain = false;
+  Data<op3::LegChain, S> data;
+  std::mt19937 rng(67);
+  double worst = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const Vec<S, 6> q = random_q(rng, ik);
+    const Pose<S> X = forward_kinematics(ik.model(), data, q);
+    const auto r = ik.solve(X);
+    REQUIRE(r.ok());
+    const Pose<S> Y = forward_kinematics(ik.model(), data, r.q);
+    worst = std::max({worst, double((Y.p - X.p).norm()), rot_err(Y.R, X.R)});
+  }
+  CHECK(worst <= Tol<S>::pos);
+  MESSAGE("worst pose error without Newton steps: ", worst);
+}

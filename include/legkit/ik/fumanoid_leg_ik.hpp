@@ -120,10 +120,10 @@ template <class Scalar_> class LegIk {
 
   LegIkStatus exact(const Vec3<S>& p, const S& yaw, const LegIkOptions<S>& o, Configuration& q,
                     int& joint) const noexcept {
-    using std::atan2; using std::hypot;
+    using std::atan2;
     q(HIP_YAW) = legkit::detail::wrap_near(yaw, S(0.5) * (lower_(HIP_YAW) + upper_(HIP_YAW)));
     const Vec3<S> u = ankle_in_yaw_frame(p, q(HIP_YAW));
-    const S L = hypot(u.y(), u.z());
+    const S L = std::sqrt(u.y() * u.y() + u.z() * u.z());
     if (!(L > S(0))) return LegIkStatus::too_near;
     q(HIP_ROLL) = atan2(u.y(), -u.z());
     q(FOOT_ROLL) = -q(HIP_ROLL);
@@ -187,14 +187,14 @@ template <class Scalar_> class LegIk {
   /// nearest the target's (exact while the ankle is below the roll axis), then
   /// the nearest point of the sagittal workspace on the chosen knee branch.
   void nearest(const Vec3<S>& p, const S& yaw, const LegIkOptions<S>& o, Configuration& q) const noexcept {
-    using std::atan2; using std::cos; using std::hypot; using std::max; using std::min;
+    using std::atan2; using std::cos; using std::max; using std::min;
     const S mid = S(0.5) * (lower_(HIP_YAW) + upper_(HIP_YAW));
     q(HIP_YAW) = legkit::detail::clamp(legkit::detail::wrap_near(yaw, mid), lower_(HIP_YAW), upper_(HIP_YAW));
     q(HIP_PITCH) = legkit::detail::clamp(o.hip_pitch, max(lower_(HIP_PITCH), -upper_(FOOT_PITCH)),
                                  min(upper_(HIP_PITCH), -lower_(FOOT_PITCH)));
     q(FOOT_PITCH) = -q(HIP_PITCH);
     const Vec3<S> u = ankle_in_yaw_frame(p, q(HIP_YAW));
-    const S L = hypot(u.y(), u.z());
+    const S L = std::sqrt(u.y() * u.y() + u.z() * u.z());
     const S roll_target = L > S(0) ? atan2(u.y(), -u.z()) : S(0);
     q(HIP_ROLL) = legkit::detail::clamp(roll_target, max(lower_(HIP_ROLL), -upper_(FOOT_ROLL)),
                                 min(upper_(HIP_ROLL), -lower_(FOOT_ROLL)));

@@ -33,7 +33,7 @@ RefineResult<Scalar_> newton_refine(const Model<Chain_, Scalar_>& model, Data<Ch
   Mat<S, 6, 6> J;
   Vec<S, 6> e;
   for (;;) {
-    const Pose<S>& X = jacobian(model, data, q, J);
+    const Pose<S>& X = forward_kinematics(model, data, q);
     const Mat3<S> M = X_target.R * X.R.transpose();  // the remaining rotation, base frame
     e.template head<3>() = X_target.p - X.p;
     e.template tail<3>() = S(0.5) * Vec3<S>(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
@@ -42,6 +42,7 @@ RefineResult<Scalar_> newton_refine(const Model<Chain_, Scalar_>& model, Data<Ch
     out.converged = out.position_error <= tolerance_position && out.rotation_error <= tolerance_rotation &&
                     M.trace() > S(1);  // |angle| < π/2: the sine above is the angle's
     if (out.converged || out.steps >= max_steps) return out;
+    tip_jacobian(data, J);
     // Damped least squares with a tiny λ: Newton's step where J is regular, bounded at the straight leg.
     Mat<S, 6, 6> A = J.transpose() * J;
     A.diagonal().array() += damping * damping;

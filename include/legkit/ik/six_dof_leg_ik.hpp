@@ -78,16 +78,20 @@ template <class Scalar_> class SixDofLegIk {
     if (!legkit::detail::all_finite(X_TorsoSole.R) || !legkit::detail::all_finite(X_TorsoSole.p)) return res;
     const Mat3<S>& R = X_TorsoSole.R;
     const Vec3<S> p_TorsoAnkle = X_TorsoSole.p - R * vec(g_.ankle_to_sole);
-    Vec3<S> r = R.transpose() * (vec(g_.hip) - p_TorsoAnkle);  // hip from the ankle, foot frame
+    const Vec3<S> r0 = R.transpose() * (vec(g_.hip) - p_TorsoAnkle);  // hip from the ankle, foot frame
+    Vec3<S> r = r0;
     const S sum = g_.thigh + g_.shank, diff = std::abs(g_.thigh - g_.shank);
     if (g_.hip_pitch_offset != S(0)) {
-      // The offset turns with the yaw: solve, move the hip, solve again. Each pass
-      // shrinks the yaw error by about offset / leg length (OP3: 4e-4).
-      for (int pass = 0; pass < 2; ++pass) {
-        angles(R, on_shell(r, diff, sum), res.q);
-        const S yaw = S(g_.axis_sign[0]) * res.q(LEG_HIP_YAW);
-        const Vec3<S> p_TorsoHip = vec(g_.hip) + g_.hip_pitch_offset * Vec3<S>(std::cos(yaw), std::sin(yaw), S(0));
-        r = R.transpose() * (p_TorsoHip - p_TorsoAnkle);
+      // The offset turns with the yaw, and the yaw depends only on the hip's
+      // y axis, R·Rx(−ankle roll)·e_y ∝ R·(0, r_z, −r_y): move the hip by the
+      // offset along that yaw, repeat. Each pass shrinks the hip's error by about
+      // offset / leg length (OP3: 5e-4, so three take 1e-4 m below 1e-14 m).
+      for (int pass = 0; pass < 3; ++pass) {
+        const S yx = R(0, 1) * r.z() - R(0, 2) * r.y(), yy = R(1, 1) * r.z() - R(1, 2) * r.y();
+        const S n2 = yx * yx + yy * yy;
+        if (!(n2 > S(0))) break;
+        const S k = g_.hip_pitch_offset / std::sqrt(n2);  // r = r0 + Rᵀ·offset·(cos yaw, sin yaw, 0)
+        r = r0 + k * (yy * R.row(0).transpose() - yx * R.row(1).transpose());
       }
     }
     const S C = r.norm();
@@ -140,21 +144,31 @@ template <class Scalar_> class SixDofLegIk {
   /// Angles for the hip at r from the ankle (foot frame) and foot rotation R;
   /// |r| must lie in [|thigh − shank|, thigh + shank] up to rounding.
   void angles(const Mat3<S>& R, const Vec3<S>& r, Configuration& q) const noexcept {
-    using std::atan2; using std::hypot; using std::sqrt;
-    const S lt = g_.thigh, ls = g_.shank, C2 = r.squaredNorm();
-    // Knee by the half-angle form: well-conditioned at the straight leg, where acos is not.
-    const S out = (lt + ls) * (lt + ls) - C2, in = C2 - (lt - ls) * (lt - ls);
-    const S knee = S(2 * g_.knee_bend) * atan2(sqrt(out > S(0) ? out : S(0)), sqrt(in > S(0) ? in : S(0)));
-    const S ankle_roll = atan2(r.y(), r.z());
-    const S psi = atan2(-r.x(), hypot(r.y(), r.z()));  // the hip-ankle line's tilt in the shank plane
-    const S ankle_pitch = psi - atan2(lt * std::sin(knee), lt * std::cos(knee) + ls);
-    const Mat3<S> R_hip = R * rot_x(-ankle_roll) * rot_y(-(knee + ankle_pitch));  // = Rz·Rx·Ry of the hip
-    const S c_roll = hypot(R_hip(0, 1), R_hip(1, 1));
-    const S th[6] = {atan2(-R_hip(0, 1), R_hip(1, 1)), atan2(R_hip(2, 1), c_roll), atan2(-R_hip(2, 0), R_hip(2, 2)),
-                     knee, ankle_pitch, ankle_roll};
-    for (int k = 0; k < 6; ++k)
-      q(k) = legkit::detail::wrap_near(S(g_.axis_sign[static_cast<std::size_t>(k)]) * th[k],
-                                       S(0.5) * (lower_(k) + upper_(k)));
+    using std::atan2; using std::sqrt;
+    const S lt = g_.thigh, ls = g_.shank, C2 = r.squaredNorm(), bend = S(g_.knee_bend);
+    // Knee by the half-angle form, tan(knee/2) = √out/√in: well-conditioned at
+    // the straight leg, where acos is not; its sine and cosine follow without trig.
+    const S out = std::max(S(0), (lt + ls) * (lt + ls) - C2), in = std::max(S(0), C2 - (lt - ls) * (lt - ls));
+    const S s_out = sqrt(out), s_in = sqrt(in), den = out + in;  // den = 4·lt·ls on the shell
+    const S knee = bend * S(2) * atan2(s_out, s_in);
+    const S s3 = den > S(0) ? bend * S(2) * s_out * s_in / den : S(0), c3 = den > S(0) ? (in - out) / den : S(1);
+    // Ankle roll turns the hip into the foot's xz-plane.
+    const S rho = sqrt(r.y() * r.y() + r.z() * r.z());
+    const S c5 = rho > S(0) ? r.z() / rho : S(1), s5 = rho > S(0) ? r.y() / rho : S(0);
+    // Ankle pitch: the hip-ankle line's tilt (ρ, −r_x) minus the knee triangle's (lt·c3 + ls, lt·s3).
+    const S ax = rho, ay = -r.x(), bx = lt * c3 + ls, by = lt * s3;
+    const S cr = bx * ay - by * ax, dt = bx * ax + by * ay, n4 = sqrt(cr * cr + dt * dt);
+    const S c4 = n4 > S(0) ? dt / n4 : S(1), s4 = n4 > S(0) ? cr / n4 : S(0);
+    // The hip: R_hip = R·Rx(−ankle roll)·Ry(−(knee + ankle pitch)) = Rz(yaw)·Rx(roll)·Ry(pitch).
+    Mat3<S> M = R;
+    legkit::detail::post_rotate<Axis::X>(M, c5, -s5);
+    legkit::detail::post_rotate<Axis::Y>(M, c3 * c4 - s3 * s4, -(s3 * c4 + c3 * s4));
+    const S th[6] = {atan2(-M(0, 1), M(1, 1)), atan2(M(2, 1), sqrt(M(0, 1) * M(0, 1) + M(1, 1) * M(1, 1))),
+                     atan2(-M(2, 0), M(2, 2)), knee, atan2(cr, dt), atan2(r.y(), r.z())};
+    for (int k = 0; k < 6; ++k) {
+      q(k) = S(g_.axis_sign[static_cast<std::size_t>(k)]) * th[k];
+      if (q(k) < lower_(k) || q(k) > upper_(k)) q(k) = legkit::detail::wrap_near(q(k), S(0.5) * (lower_(k) + upper_(k)));
+    }
   }
 
   SixDofLegGeometry<Scalar_> g_;

@@ -173,7 +173,7 @@ template <class Scalar_> class LegIk {
     }
     Result r = seed;
     r.clamped = false;
-    if (seed.ok()) {
+    if (seed.ok() && check_on_chain) {
       const S tol = std::max(S(1e-12), S(50) * std::numeric_limits<S>::epsilon());  // float: ~1 ulp of FK
       const RefineResult<S> fit = newton_refine(model_, data_, X_TorsoSole, r.q, max_newton_steps, tol, tol);
       r.status = fit.converged ? LegIkStatus::ok : LegIkStatus::too_far;  // only at the reach boundary
@@ -192,7 +192,11 @@ template <class Scalar_> class LegIk {
   const Model<LegChain, Scalar_>& model() const noexcept { return model_; }
   const SixDofLegIk<Scalar_>& closed_form() const noexcept { return closed_; }
 
-  int max_newton_steps = 4;  ///< two suffice from the 0.1 mm idealisation; assumed margin
+  /// Check the closed form on the exact chain (one FK) and correct it with
+  /// Newton steps if needed. The closed form models every OP3 offset, so this
+  /// only guards against rounding and hand-edited chains; off saves one FK.
+  bool check_on_chain = true;
+  int max_newton_steps = 4;  ///< assumed margin; none are taken on the OP3's own chain
 
  private:
   Model<LegChain, Scalar_> model_;

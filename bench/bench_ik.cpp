@@ -1,0 +1,214 @@
+// Geometric leg IK (ik/fumanoid_leg_ik.hpp, ik/six_dof_leg_ik.hpp, the OP3's
+// closed form + exact-chain check) beside legkit's numeric IK and KDL's
+// ChainIkSolverPos_LMA and ChainIkSolverPos_NR_JL, on the same 64 cycled
+// reachable targets, numeric solvers from a warm seed (q + 0.05 rad).
+#include "support/kdl_bridge.hpp"
+
+#include "legkit/chain/numeric_ik.hpp"
+#include "legkit/ik/fumanoid_leg_ik.hpp"
+#include "legkit/robots/op3.hpp"
+
+#include <benchmark/benchmark.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainiksolverpos_nr_jl.hpp>
+#include <kdl/chainiksolvervel_pinv.hpp>
+
+#include <random>
+#include <vector>
+
+using namespace legkit;
+using namespace legkit::testing;
+
+namespace {
+
+constexpr int kTargets = 64;
+
+/// Reachable configurations of each leg on its solver's default branch.
+std::vector<Vec<double, 7>> fumanoid_configurations(fumanoid::Side side) {
+  using namespace legkit::fumanoid;
+  const LegIk<double> ik(side);
+  std::mt19937 rng(71);
+  std::vector<Vec<double, 7>> out;
+  while (out.size() < kTargets) {
+    Vec<double, 7> q = Vec<double, 7>::Zero();
+    for (int k : {HIP_YAW, HIP_ROLL, KNEE_TOP, KNEE_BOTTOM})
+      q(k) = std::uniform_real_distribution<double>(0.8 * ik.lower()(k), 0.8 * ik.upper()(k))(rng);
+    q(FOOT_ROLL) = -q(HIP_ROLL);
+    const double delta = q(KNEE_BOTTOM) - q(KNEE_TOP);
+    if (delta > 0.2 && delta < 2.5) out.push_back(q);
+  }
+  return out;
+}
+
+std::vector<Vec<double, 6>> op3_configurations(op3::Side side) {
+  op3::LegIk<double> ik(side);
+  const auto& g = ik.closed_form().geometry();
+  std::mt19937 rng(73);
+  std::vector<Vec<double, 6>> out;
+  while (out.size() < kTargets) {
+    Vec<double, 6> q;
+    for (int k = 0; k < 6; ++k)
+      q(k) = std::uniform_real_distribution<double>(0.8 * ik.model().q_lower(k), 0.8 * ik.model().q_upper(k))(rng);
+    const double knee = g.axis_sign[3] * q(op3::KNEE), ankle = g.axis_sign[4] * q(op3::ANK_PITCH);
+    if (std::abs(q(op3::KNEE)) > 0.2 && g.thigh * std::cos(knee + ankle) + g.shank * std::cos(ankle) > 0.02)
+      out.push_back(q);
+  }
+  return out;
+}
+
+template <class S> void BM_FumanoidGeometric(benchmark::State& state) {
+  const fumanoid::LegIk<S> ik(fumanoid::Side::left);
+  const Model<fumanoid::LegChain, double> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  Data<fumanoid::LegChain, double> data;
+  std::vector<std::pair<Vec3<S>, S>> targets;
+  for (const auto& q : fumanoid_configurations(fumanoid::Side::left))
+    targets.emplace_back(forward_kinematics(model, data, q).p.template cast<S>(), S(q(fumanoid::HIP_YAW)));
+  std::size_t i = 0, ok = 0;
+  for (auto _ : state) {
+    const auto& t = targets[i++ % kTargets];
+    const auto r = ik.solve_torso(t.first, t.second);
+    ok += r.ok();
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+}
+
+template <class S> void BM_Op3Geometric(benchmark::State& state) {
+  op3::LegIk<S> ik(op3::Side::left);
+  const Model<op3::LegChain, double> model(op3::leg_geometry<double>(op3::Side::left));
+  Data<op3::LegChain, double> data;
+  std::vector<Pose<S>> targets;
+  for (const auto& q : op3_configurations(op3::Side::left))
+    targets.push_back(forward_kinematics(model, data, q).template cast<S>());
+  std::size_t i = 0, ok = 0;
+  for (auto _ : state) {
+    const auto r = ik.solve(targets[i++ % kTargets]);
+    ok += r.ok();
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+}
+
+/// The closed form alone (no check on the exact chain), OP3 numbers.
+template <class S> void BM_SixDofClosedForm(benchmark::State& state) {
+  const SixDofLegIk<S> ik(op3::six_dof_geometry<S>(op3::Side::left));
+  const Model<op3::LegChain, double> model(op3::leg_geometry<double>(op3::Side::left));
+  Data<op3::LegChain, double> data;
+  std::vector<Pose<S>> targets;
+  for (const auto& q : op3_configurations(op3::Side::left))
+    targets.push_back(forward_kinematics(model, data, q).template cast<S>());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto r = ik.solve(targets[i++ % kTargets]);
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+
+/// One walker frame: both legs.
+void BM_FrameFumanoid(benchmark::State& state) {
+  const fumanoid::LegIk<double> left(fumanoid::Side::left), right(fumanoid::Side::right);
+  const double h = fumanoid::stance_height<double>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double sway = 0.01 * double(i++ % kTargets) / kTargets;
+    const auto l = left.solve_torso(Vec3<double>(0.02, 0.05 + sway, -h), 0.0);
+    const auto r = right.solve_torso(Vec3<double>(-0.02, -0.05 + sway, -h), 0.0);
+    benchmark::DoNotOptimize(l.q.data());
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+
+void BM_FrameOp3(benchmark::State& state) {
+  op3::LegIk<double> left(op3::Side::left), right(op3::Side::right);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double sway = 0.01 * double(i++ % kTargets) / kTargets;
+    const auto l = left.solve(Pose<double>{Mat3<double>::Identity(), Vec3<double>(0.02, 0.035 + sway, -0.25)});
+    const auto r = right.solve(Pose<double>{Mat3<double>::Identity(), Vec3<double>(-0.02, -0.035 + sway, -0.25)});
+    benchmark::DoNotOptimize(l.q.data());
+    benchmark::DoNotOptimize(r.q.data());
+  }
+}
+
+template <class Chain_, int N> struct Problem {
+  Model<Chain_, double> model;
+  std::vector<Vec<double, N>> qs;
+};
+
+Problem<fumanoid::LegChain, 7> fumanoid_problem() {
+  return {Model<fumanoid::LegChain, double>(fumanoid::leg_geometry<double>(fumanoid::Side::left)),
+          fumanoid_configurations(fumanoid::Side::left)};
+}
+Problem<op3::LegChain, 6> op3_problem() {
+  return {Model<op3::LegChain, double>(op3::leg_geometry<double>(op3::Side::left)),
+          op3_configurations(op3::Side::left)};
+}
+
+template <class P> void BM_Numeric(benchmark::State& state, P (*make)()) {
+  const P p = make();
+  Data<typename decltype(p.model)::Chain, double> data;
+  std::vector<Pose<double>> targets;
+  for (const auto& q : p.qs) targets.push_back(forward_kinematics(p.model, data, q));
+  std::size_t i = 0, ok = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % kTargets;
+    const auto seed = p.model.clamp(p.qs[k] + std::remove_cvref_t<decltype(p.qs[k])>::Constant(0.05));
+    const auto r = solve_ik(p.model, data, seed, IkOptions<double>{}, PoseTask<double>{targets[k], 1.0, 0.1});
+    ok += r.ok();
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+}
+
+/// KDL on the same chain (a parallelogram as two coupled KDL joints that KDL
+/// solves independently), same targets and seeds. Solver 0: LMA, 1: NR_JL.
+template <class P> void BM_Kdl(benchmark::State& state, P (*make)(), int solver_kind) {
+  const P p = make();
+  Data<typename decltype(p.model)::Chain, double> data;
+  const KdlChain kdl = make_kdl_chain(p.model);
+  const unsigned n = kdl.chain.getNrOfJoints();
+  Eigen::Matrix<double, 6, 1> L;
+  L << 1, 1, 1, 0.1, 0.1, 0.1;  // the same rotation weight as legkit's PoseTask
+  KDL::ChainIkSolverPos_LMA lma(kdl.chain, L, 1e-6, 500, 1e-15);
+  KDL::ChainFkSolverPos_recursive fk(kdl.chain);
+  KDL::ChainIkSolverVel_pinv vel(kdl.chain);
+  KDL::JntArray lo(n), hi(n);
+  for (unsigned j = 0; j < n; ++j) {
+    lo(j) = p.model.q_lower(kdl.dof_of_joint[j]);
+    hi(j) = p.model.q_upper(kdl.dof_of_joint[j]);
+  }
+  KDL::ChainIkSolverPos_NR_JL nr_jl(kdl.chain, lo, hi, fk, vel, 100, 1e-6);
+  std::vector<KDL::Frame> targets;
+  std::vector<KDL::JntArray> seeds;
+  for (const auto& q : p.qs) {
+    targets.push_back(to_kdl(forward_kinematics(p.model, data, q)));
+    seeds.push_back(kdl.expand(p.model.clamp(q + std::remove_cvref_t<decltype(q)>::Constant(0.05))));
+  }
+  KDL::JntArray out(n);
+  std::size_t i = 0, ok = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % kTargets;
+    const int rc = solver_kind == 0 ? lma.CartToJnt(seeds[k], targets[k], out) : nr_jl.CartToJnt(seeds[k], targets[k], out);
+    ok += rc >= 0;
+    benchmark::DoNotOptimize(out.data.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+}
+
+}  // namespace
+
+BENCHMARK(BM_FumanoidGeometric<double>)->Name("Ik/fumanoid/geometric/double");
+BENCHMARK(BM_FumanoidGeometric<float>)->Name("Ik/fumanoid/geometric/float");
+BENCHMARK_CAPTURE(BM_Numeric, fumanoid, fumanoid_problem)->Name("Ik/fumanoid/numeric/double");
+BENCHMARK_CAPTURE(BM_Kdl, fumanoid_lma, fumanoid_problem, 0)->Name("Ik/fumanoid/KDL_LMA");
+BENCHMARK_CAPTURE(BM_Kdl, fumanoid_nrjl, fumanoid_problem, 1)->Name("Ik/fumanoid/KDL_NR_JL");
+BENCHMARK(BM_Op3Geometric<double>)->Name("Ik/op3/geometric/double");
+BENCHMARK(BM_Op3Geometric<float>)->Name("Ik/op3/geometric/float");
+BENCHMARK(BM_SixDofClosedForm<double>)->Name("Ik/op3/closed_form_only/double");
+BENCHMARK(BM_SixDofClosedForm<float>)->Name("Ik/op3/closed_form_only/float");
+BENCHMARK_CAPTURE(BM_Numeric, op3, op3_problem)->Name("Ik/op3/numeric/double");
+BENCHMARK_CAPTURE(BM_Kdl, op3_lma, op3_problem, 0)->Name("Ik/op3/KDL_LMA");
+BENCHMARK_CAPTURE(BM_Kdl, op3_nrjl, op3_problem, 1)->Name("Ik/op3/KDL_NR_JL");
+BENCHMARK(BM_FrameFumanoid)->Name("Ik/frame_both_legs/fumanoid/double");
+BENCHMARK(BM_FrameOp3)->Name("Ik/frame_both_legs/op3/double");
