@@ -173,7 +173,8 @@ template <class Scalar_> class LegIk {
     }
     Result r = seed;
     r.clamped = false;
-    if (seed.ok() && check_on_chain) {
+    if (seed.ok() && !check_on_chain) return r;
+    if (seed.ok()) {
       const S tol = std::max(S(1e-12), S(50) * std::numeric_limits<S>::epsilon());  // float: ~1 ulp of FK
       const RefineResult<S> fit = newton_refine(model_, data_, X_TorsoSole, r.q, max_newton_steps, tol, tol);
       r.status = fit.converged ? LegIkStatus::ok : LegIkStatus::too_far;  // only at the reach boundary
