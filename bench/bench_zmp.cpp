@@ -27,12 +27,18 @@ Eigen::Matrix<T, Eigen::Dynamic, 1> reference_x() {
   return ref->col(1);  // the lateral axis: the larger ZMP swings
 }
 
+// The benchmark's argument is the horizon N in samples of 5 ms.
 template <class T>
-void BM_ZmpPreviewStep(benchmark::State& state) {
+legkit::zmp::PreviewConfig<T> config(const benchmark::State& state) {
   legkit::zmp::PreviewConfig<T> cfg;
   cfg.com_height_m = T(kComHeight_m);
   cfg.preview_s = T(0.005 * double(state.range(0)));
-  const auto c = *legkit::zmp::PreviewController<T>::create(cfg);
+  return cfg;
+}
+
+template <class T>
+void BM_ZmpPreviewStep(benchmark::State& state) {
+  const auto c = *legkit::zmp::PreviewController<T>::create(config<T>(state));
   const auto ref = reference_x<T>();
   const Eigen::Index span = ref.size() - c.horizon() - 1;
   legkit::zmp::PreviewAxisState<T> s;
@@ -51,9 +57,7 @@ void BM_ZmpPreviewStep(benchmark::State& state) {
 
 template <class T>
 void BM_ZmpGainComputation(benchmark::State& state) {
-  legkit::zmp::PreviewConfig<T> cfg;
-  cfg.com_height_m = T(kComHeight_m);
-  cfg.preview_s = T(0.005 * double(state.range(0)));
+  const legkit::zmp::PreviewConfig<T> cfg = config<T>(state);
   for (auto _ : state) {
     auto c = legkit::zmp::PreviewController<T>::create(cfg);
     benchmark::DoNotOptimize(c);
