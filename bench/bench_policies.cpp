@@ -107,7 +107,8 @@ template <class S> void BM_Policy_HalfEllipsoidsLimiter(benchmark::State& s) {
 
 template <class S> void BM_Policy_FootContact(benchmark::State& state) {
   legkit::FootContactParams<S> p;
-  p.threshold_start_N = {S(20), S(20)};
+  p.lifted_start_N = {S(2), S(2)};    // the input set's mean sums: 4 cells of U(0, 1) N
+  p.loaded_start_N = {S(30), S(30)};  // and of U(0, 15) N
   legkit::FootContactDetector<S> detector(p);
   const auto& in = loads<S>();
   std::size_t i = 0;

@@ -1,14 +1,16 @@
 // Properties of the sensor interpreters (sensors/*.hpp): foot contact on
 // synthetic walking load traces (tests/support/load_trace.hpp), with dead
-// cells and a carried robot; centre of pressure; fall detection on synthetic
+// cells, a carried robot and a long stance on one foot; centre of pressure; fall detection on synthetic
 // IMU traces (tests/support/imu_trace.hpp); NaN/inf rules.
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "legkit/sensors/center_of_pressure.hpp"
@@ -60,21 +62,71 @@ template <class S> legkit::FootLoadCells<S> cast_cells(const legkit::FootLoadCel
   return out;
 }
 
+/// The start levels as a calibration before the match measures them (offsets in place).
+template <class S> legkit::FootContactParams<S> calibrated_params(const LoadTrace& trace) {
+  legkit::FootContactParams<S> params;
+  for (std::size_t f = 0; f < 2; ++f) {
+    params.lifted_start_N[f] = S(trace.calibrated_lifted_N(f));
+    params.loaded_start_N[f] = S(trace.calibrated_loaded_N(f));
+  }
+  return params;
+}
+
+/// The rule as printed in thesis §4.2.1, S_n = ϑ·S_{n−1} + (1 − ϑ)·M while exactly
+/// one foot is loaded, S_0 = the mean of lifted and loaded: the reference that the
+/// long-stance test shows failing. Same hysteresis; events at the frame time (not
+/// interpolated), so only its event count is compared.
+template <class S> class PrintedRuleDetector {
+ public:
+  explicit PrintedRuleDetector(const legkit::FootContactParams<S>& p) : p_(p) {
+    for (std::size_t f = 0; f < 2; ++f) s_[f] = S(0.5) * (p.lifted_start_N[f] + p.loaded_start_N[f]);
+  }
+  legkit::ContactUpdate<S> update(double t, const legkit::FootLoadCells<S>& l, const legkit::FootLoadCells<S>& r) {
+    legkit::ContactUpdate<S> out;
+    std::array<S, 2> m{};
+    for (std::size_t c = 0; c < 4; ++c) {
+      m[0] += l.load_N[c];
+      m[1] += r.load_N[c];
+    }
+    for (std::size_t f = 0; f < 2; ++f) {
+      const bool was = loaded_[f];
+      loaded_[f] = was ? !(m[f] < s_[f] - p_.hysteresis_N) : m[f] > s_[f] + p_.hysteresis_N;
+      if (loaded_[f] != was) out.event[f] = {loaded_[f] ? ContactEventKind::touchdown : ContactEventKind::lift_off, t};
+    }
+    if (loaded_[0] != loaded_[1])
+      for (std::size_t f = 0; f < 2; ++f) s_[f] = p_.theta * s_[f] + (S(1) - p_.theta) * m[f];
+    out.loaded = loaded_;
+    return out;
+  }
+  S threshold(std::size_t f) const { return s_[f]; }
+
+ private:
+  legkit::FootContactParams<S> p_;
+  std::array<S, 2> s_{};
+  std::array<bool, 2> loaded_{false, false};
+};
+
 struct ContactScore {
   int steps = 0, within_frame = 0, by_next_frame = 0, false_touchdowns = 0, events_while_carried = 0;
+  int events_in_hold = 0, steps_after_hold = 0, within_frame_after_hold = 0;  // cfg.hold_after_step >= 0
   double rate() const { return double(within_frame) / steps; }
   double frame_rate() const { return double(by_next_frame) / steps; }
+  double rate_after_hold() const { return double(within_frame_after_hold) / steps_after_hold; }
 };
 
 /// Run the detector over a trace; carried_from/to: a time window with the robot held up.
-/// nan_every: every n-th frame one cell reads NaN or inf (0: never).
-template <class S>
+/// nan_every: every n-th frame one cell reads NaN or inf (0: never). With
+/// cfg.hold_after_step >= 0, events between the other foot's lift-off (plus two
+/// frames) and the next touchdown count as events_in_hold.
+template <class S, class Detector = legkit::FootContactDetector<S>>
 ContactScore run_contact(const LoadTraceConfig& cfg, unsigned seed, double carried_from = -1, double carried_to = -1,
                          int nan_every = 0) {
   LoadTrace trace(cfg, seed);
-  legkit::FootContactParams<S> params;
-  for (std::size_t f = 0; f < 2; ++f) params.threshold_start_N[f] = S(trace.calibrated_threshold(f));
-  legkit::FootContactDetector<S> detector(params);
+  Detector detector(calibrated_params<S>(trace));
+  const bool hold = cfg.hold_after_step >= 0;
+  const std::size_t hold_index = hold ? std::size_t(cfg.hold_after_step) + 2 : 0;  // entry in touchdown_s
+  const double hold_from = hold ? trace.touchdown_s[hold_index] + cfg.double_support_s + 2 * cfg.frame_dt_s : 1e300;
+  const double hold_to = hold ? trace.touchdown_s[hold_index + 1] : -1e300;
   struct Event { double t, frame_t; };
   std::array<std::vector<Event>, 2> touchdowns;
   ContactScore score;
@@ -91,11 +143,13 @@ ContactScore run_contact(const LoadTraceConfig& cfg, unsigned seed, double carri
       corrupted = true;
     }
     const auto u = detector.update(t, cast_cells<S>(frame.left), cast_cells<S>(frame.right));
-    CHECK(u.status == (corrupted ? PolicyStatus::nonfinite_input : PolicyStatus::ok));
+    if constexpr (std::is_same_v<Detector, legkit::FootContactDetector<S>>)
+      CHECK(u.status == (corrupted ? PolicyStatus::nonfinite_input : PolicyStatus::ok));
     for (std::size_t f = 0; f < 2; ++f) {
       if (u.event[f].kind == ContactEventKind::none) continue;
       // After the first lifted frame, a carried robot must stay silent.
       if (carried && t >= carried_from + 2 * cfg.frame_dt_s) ++score.events_while_carried;
+      if (t >= hold_from && t < hold_to) ++score.events_in_hold;
       if (u.event[f].kind == ContactEventKind::touchdown) touchdowns[f].push_back({u.event[f].time_s, t});
     }
     REQUIRE(std::isfinite(detector.threshold(0)));
@@ -115,6 +169,10 @@ ContactScore run_contact(const LoadTraceConfig& cfg, unsigned seed, double carri
       frame_hit = frame_hit || (j->frame_t >= td && j->frame_t < td + 2 * cfg.frame_dt_s);
     }
     score.within_frame += hit ? 1 : 0;
+    if (hold && i > hold_index) {
+      ++score.steps_after_hold;
+      score.within_frame_after_hold += hit ? 1 : 0;
+    }
     score.by_next_frame += frame_hit ? 1 : 0;
     matched[f] += hit ? 1U : 0U;
   }
@@ -169,8 +227,7 @@ TEST_CASE_TEMPLATE("foot contact: no events while the robot is carried (both fee
   }
   SUBCASE("carried from the start: no event at all, threshold frozen") {
     LoadTrace trace(cfg, 64);
-    legkit::FootContactParams<S> params;
-    for (std::size_t f = 0; f < 2; ++f) params.threshold_start_N[f] = S(trace.calibrated_threshold(f));
+    const auto params = calibrated_params<S>(trace);
     legkit::FootContactDetector<S> detector(params);
     int events = 0;
     for (int n = 0; n < 20000; ++n) {
@@ -179,8 +236,35 @@ TEST_CASE_TEMPLATE("foot contact: no events while the robot is carried (both fee
       events += (u.event[0].kind != ContactEventKind::none) + (u.event[1].kind != ContactEventKind::none);
     }
     CHECK(events == 0);
-    CHECK(detector.threshold(0) == params.threshold_start_N[0]);
-    CHECK(detector.threshold(1) == params.threshold_start_N[1]);
+    for (std::size_t f = 0; f < 2; ++f) {
+      CHECK(detector.lifted_level(f) == params.lifted_start_N[f]);
+      CHECK(detector.loaded_level(f) == params.loaded_start_N[f]);
+      CHECK(detector.threshold(f) == S(0.5) * (params.lifted_start_N[f] + params.loaded_start_N[f]));
+    }
+  }
+}
+
+TEST_CASE_TEMPLATE("foot contact: 30 s on one foot, then walking: no events while standing, >= 99% after", S, float,
+                   double) {
+  // The printed rule pulls the stance foot's S up to its own load and the lifted
+  // foot's S down to its offsets; after a few seconds noise crosses the
+  // hysteresis band and contact flickers. The two-level rule must not.
+  for (const int k : {1000, 1001}) {  // an even step: standing on the left foot, odd: on the right
+    CAPTURE(k);
+    LoadTraceConfig cfg;
+    cfg.steps = 3000;
+    cfg.hold_after_step = k;
+    cfg.hold_s = 30.0;
+    const auto score = run_contact<S>(cfg, 70 + unsigned(k));
+    const auto printed = run_contact<S, PrintedRuleDetector<S>>(cfg, 70 + unsigned(k));
+    MESSAGE("two-level rule: " << score.events_in_hold << " events in the 30-s stance, " << score.steps_after_hold
+            << " touchdowns after it, " << 100.0 * score.rate_after_hold() << "% within one frame; printed rule: "
+            << printed.events_in_hold << " events in the stance");
+    CHECK(score.events_in_hold == 0);
+    CHECK(score.steps_after_hold >= 1990);
+    CHECK(score.rate_after_hold() >= 0.99);
+    CHECK(score.rate() >= 0.99);
+    CHECK(printed.events_in_hold > 0);  // the scenario does discriminate
   }
 }
 
@@ -196,13 +280,19 @@ TEST_CASE_TEMPLATE("foot contact: NaN/inf cells hold that cell and are reported"
   const auto u = detector.update(0.0, {}, {});
   CHECK(u.status == PolicyStatus::invalid_config);
   CHECK_FALSE(u.loaded[0]);
+  legkit::FootContactParams<S> swapped;  // loaded start not above lifted start
+  swapped.loaded_start_N[1] = swapped.lifted_start_N[1];
+  CHECK_FALSE(swapped.valid());
+  swapped = {};
+  swapped.lifted_start_N[0] = std::numeric_limits<S>::quiet_NaN();
+  CHECK(legkit::FootContactDetector<S>(swapped).update(0.0, {}, {}).status == PolicyStatus::invalid_config);
 }
 
 TEST_CASE_TEMPLATE("foot contact: reset() returns to the calibrated start", S, float, double) {
   LoadTraceConfig cfg;
   cfg.steps = 200;
   LoadTrace trace(cfg, 66);
-  legkit::FootContactParams<S> params;
+  const auto params = calibrated_params<S>(trace);
   legkit::FootContactDetector<S> used(params), fresh(params);
   for (int n = 0; n < 3000; ++n) {
     const auto f = trace.frame(n * 0.01);

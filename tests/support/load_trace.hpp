@@ -1,6 +1,7 @@
 // Synthetic load-cell traces of a walking (or carried) robot for the foot
 // contact tests: alternating feet at 4 steps/s (thesis §8), flat-foot landing
-// (the parallelogram legs keep the sole parallel, digest §1), noise, offsets.
+// (the parallelogram legs keep the sole parallel, digest §1), noise, offsets,
+// optionally a long stance on one foot in the middle of the walk.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +19,8 @@ enum class DeadCell { none, stuck_zero, stuck_saturated };
 /// The model, per foot f and frame time t (all values documented defaults):
 ///  * touchdown k at t_k = t_first + k·T + jitter_k (jitter uniform ±timing_jitter_s),
 ///    k even: left foot, k odd: right foot; the other foot lifts off at t_k + T_ds;
+///    with hold_after_step = K ≥ 0 every touchdown after K comes hold_s later, so
+///    the foot of step K stands alone for hold_s + T − T_ds (standing on one foot);
 ///  * total load W = weight_N; after its touchdown a foot takes the share
 ///    ramp(t − t_k)·(0.6 + 0.4·(t − t_k)/T_ds) in double support (ramp: 0 → 1 over
 ///    impact_rise_s, the impact), 1 in single support, and 1 minus the other
@@ -41,6 +44,8 @@ struct LoadTraceConfig {
   double saturation_N = 49.0;        // 5 kg cells (thesis §4.2.1)
   double carried_jiggle_N = 0.5;     // swinging legs of a carried robot, assumed
   int steps = 10000;
+  int hold_after_step = -1;          // no long stance
+  double hold_s = 0.0;
   double t_first_s = 0.5;
   std::array<DeadCell, 2> dead{DeadCell::none, DeadCell::none};
   std::array<std::size_t, 2> dead_cell{0, 0};
@@ -58,15 +63,20 @@ class LoadTrace {
     for (auto& foot_offsets : offset_N)
       for (double& o : foot_offsets) o = offset(rng_);
     std::uniform_real_distribution<double> jitter(-cfg.timing_jitter_s, cfg.timing_jitter_s);
-    for (int k = -2; k < cfg.steps; ++k) touchdown_s.push_back(cfg.t_first_s + k * cfg.step_period_s + jitter(rng_));
+    for (int k = -2; k < cfg.steps; ++k) {
+      const double hold = cfg.hold_after_step >= 0 && k > cfg.hold_after_step ? cfg.hold_s : 0.0;
+      touchdown_s.push_back(cfg.t_first_s + k * cfg.step_period_s + hold + jitter(rng_));
+    }
   }
 
-  /// Mean of the foot's lifted and fully loaded sums, as calibrated before a match.
-  [[nodiscard]] double calibrated_threshold(std::size_t f) const {
+  /// The foot's load sum lifted and carrying the whole robot (noise-free), as
+  /// calibrated before a match.
+  [[nodiscard]] double calibrated_lifted_N(std::size_t f) const {
     double offsets = 0.0;
     for (double o : offset_N[f]) offsets += o;
-    return offsets + 0.5 * cfg_.weight_N;
+    return offsets;
   }
+  [[nodiscard]] double calibrated_loaded_N(std::size_t f) const { return calibrated_lifted_N(f) + cfg_.weight_N; }
   [[nodiscard]] double end_s() const { return touchdown_s.back() + cfg_.step_period_s; }
 
   /// The frame at time t; carried = robot held in the air.
@@ -101,9 +111,8 @@ class LoadTrace {
   /// Share of the weight on foot f at t, and the per-cell weights w (sum 1).
   double share(std::size_t f, double t, std::array<double, 4>& w) const {
     // Latest touchdown of foot f at or before t.
-    const auto n = static_cast<std::ptrdiff_t>(touchdown_s.size());
-    std::ptrdiff_t i = static_cast<std::ptrdiff_t>(std::floor((t - cfg_.t_first_s) / cfg_.step_period_s)) + 4;
-    i = std::clamp<std::ptrdiff_t>(i, -1, n - 1);  // jitter < T/2: the answer is at most 4 entries back
+    // touchdown_s is increasing (jitter < T/2): start at the last entry <= t.
+    std::ptrdiff_t i = std::upper_bound(touchdown_s.begin(), touchdown_s.end(), t) - touchdown_s.begin() - 1;
     while (i >= 0 && (foot_of(static_cast<std::size_t>(i)) != f || touchdown_s[static_cast<std::size_t>(i)] > t)) --i;
     if (i < 0) return 0.0;
     const double td = touchdown_s[static_cast<std::size_t>(i)];

@@ -1,6 +1,7 @@
 // Foot contact from four load cells per foot with the adaptive threshold of
-// thesis §4.2.1 (/work/shared/docs/thesis-digest.md §5.6):
-// S_n = ϑ·S_{n−1} + (1 − ϑ)·ΣM, frozen while both feet or no foot are loaded.
+// thesis §4.2.1 (/work/shared/docs/thesis-digest.md §5.6), in a two-level form:
+// S = the midpoint of a smoothed lifted and a smoothed loaded sum per foot,
+// each smoothed with ϑ while exactly one foot is loaded (see FootContactDetector).
 #pragma once
 
 #include <array>
@@ -21,12 +22,17 @@ inline constexpr std::size_t right = 1;
 template <class Scalar_>
 struct FootContactParams {
   using CellArray = std::array<Scalar_, load_cell::count>;
-  /// Start value of S per foot, N: the mean of the foot's load sum lifted and
-  /// loaded, calibrated before a match (thesis §4.2.1). Default: half the
-  /// FUmanoid's weight, 4.8 kg·9.81 m/s²/2 (digest §1), for cells without offset.
-  std::array<Scalar_, 2> threshold_start_N{Scalar_(23.5), Scalar_(23.5)};
+  /// Start levels per foot, N: the foot's load sum M lifted (foot in the air)
+  /// and loaded (the foot carrying the robot alone), which is what the thesis'
+  /// calibration before a match measures (§4.2.1: S starts at their mean).
+  /// Defaults, for cells without offsets: lifted 0 N; loaded the FUmanoid's
+  /// weight, 4.8 kg·9.81 m/s² = 47.1 N (digest §1). Measure both on the robot.
+  std::array<Scalar_, 2> lifted_start_N{Scalar_(0), Scalar_(0)};
+  std::array<Scalar_, 2> loaded_start_N{Scalar_(47.088), Scalar_(47.088)};
   /// ϑ in [0, 1]: larger adapts more slowly (thesis: smaller ϑ, faster S).
-  /// Default 0.99 per frame, a time constant of about 1 s at 100 frames/s (assumed).
+  /// Each level is smoothed in the single-support frames of its own state, so
+  /// over a walk a level sees about every other such frame. Default 0.99 per
+  /// update, a time constant of about 1 s of that state at 100 frames/s (assumed).
   Scalar_ theta = Scalar_(0.99);
   /// Hysteresis, N: a foot becomes loaded above S + h and lifted below S − h
   /// (assumed: about 2% of the robot's weight; keeps sensor noise from chattering).
@@ -45,8 +51,9 @@ struct FootContactParams {
   [[nodiscard]] bool valid() const noexcept {
     using std::isfinite;
     bool ok = isfinite(theta) && theta >= Scalar_(0) && theta <= Scalar_(1) && isfinite(hysteresis_N) &&
-              hysteresis_N >= Scalar_(0) && isfinite(threshold_start_N[0]) && isfinite(threshold_start_N[1]) &&
-              !(cell_saturation_N != cell_saturation_N);
+              hysteresis_N >= Scalar_(0) && !(cell_saturation_N != cell_saturation_N);
+    for (std::size_t f = 0; f < 2; ++f)
+      ok = ok && isfinite(lifted_start_N[f]) && isfinite(loaded_start_N[f]) && loaded_start_N[f] > lifted_start_N[f];
     for (const auto& foot_offsets : cell_offset_N)
       for (const Scalar_ o : foot_offsets) ok = ok && isfinite(o);
     return ok;
@@ -74,15 +81,29 @@ struct ContactUpdate {
 ///
 /// Per frame and foot: M = Σ (cell − offset) over the cells not found dead;
 /// lifted → loaded when M > S + h, loaded → lifted when M < S − h. Then, if
-/// exactly one foot is loaded, each foot's S_n = ϑ·S_{n−1} + (1 − ϑ)·M; with both
-/// or no foot loaded (double support, robot carried) S is frozen, so a carried
-/// robot produces no events. Over a walk S settles between the lifted and the
-/// loaded sum of its foot.
-/// Degraded cells: a cell stuck at 0 lowers the loaded sum; S follows it down,
-/// so detection survives (the thesis' reason for the adaptive threshold). A cell
-/// stuck at saturation is excluded after saturated_frames_dead frames; until
-/// then its foot may read as loaded. Different offsets only shift M, which S
-/// absorbs; calibrate threshold_start_N with them in place.
+/// exactly one foot is loaded (single support), the loaded foot's loaded level
+/// and the lifted foot's lifted level are smoothed towards their M,
+/// L_n = ϑ·L_{n−1} + (1 − ϑ)·M, and per foot S = (L_lifted + L_loaded)/2. With
+/// both or no foot loaded (double support, robot carried) everything is frozen,
+/// so a carried robot produces no events.
+/// Why not the printed S_n = ϑ·S_{n−1} + (1 − ϑ)·M: that S moves towards the sum
+/// of whatever state the foot is in and stays between the lifted and the loaded
+/// sum only because the feet alternate. In a long stance on one foot (standing,
+/// a sway in simulation) it reaches the foot's own sum within a few 1/(1 − ϑ)
+/// frames, noise crosses the hysteresis band and contact flickers. Two levels
+/// remember both states; their midpoint is the thesis' start value (the mean of
+/// a lifted and a loaded foot) and, for a symmetric walk, the printed rule's
+/// steady state, so walking behaves as in the thesis.
+/// Degraded cells: a cell stuck at 0 lowers the loaded sum; the loaded level
+/// follows it down, so detection survives (the thesis' reason for the adaptive
+/// threshold). A cell stuck at saturation is excluded after
+/// saturated_frames_dead frames; until then its foot may read as loaded.
+/// Different offsets only shift M, which the levels absorb; calibrate the start
+/// levels with them in place (or set cell_offset_N).
+/// Limit: single support is inferred from the same threshold, so a long,
+/// nearly even double support (a slow sway, both feet at about half the weight)
+/// that noise splits into "one loaded, one lifted" trains the levels with
+/// half-weight sums; the printed rule has the same blind spot.
 /// NaN/inf cell: that cell's last finite value is used (0 before any), status
 /// nonfinite_input; the state machine runs on. Invalid params: nothing loaded,
 /// no events, status invalid_config.
@@ -117,8 +138,11 @@ class FootContactDetector {
       }
     }
     if (loaded_[0] != loaded_[1]) {
-      for (std::size_t f = 0; f < 2; ++f)
-        threshold_[f] = params_.theta * threshold_[f] + (Scalar(1) - params_.theta) * sum[f];
+      for (std::size_t f = 0; f < 2; ++f) {
+        Scalar& level = loaded_[f] ? loaded_level_[f] : lifted_level_[f];
+        level = params_.theta * level + (Scalar(1) - params_.theta) * sum[f];
+        threshold_[f] = Scalar(0.5) * (lifted_level_[f] + loaded_level_[f]);
+      }
     }
     previous_sum_ = sum;
     previous_time_s_ = time_s;
@@ -128,10 +152,12 @@ class FootContactDetector {
     return out;
   }
 
-  /// Back to the calibrated start: S = threshold_start_N, both feet lifted,
-  /// no cell dead, no previous frame.
+  /// Back to the calibrated start: levels = lifted_start_N and loaded_start_N,
+  /// both feet lifted, no cell dead, no previous frame.
   void reset() noexcept {
-    threshold_ = params_.threshold_start_N;
+    lifted_level_ = params_.lifted_start_N;
+    loaded_level_ = params_.loaded_start_N;
+    for (std::size_t f = 0; f < 2; ++f) threshold_[f] = Scalar(0.5) * (lifted_level_[f] + loaded_level_[f]);
     loaded_ = {false, false};
     for (auto& foot_cells : last_cell_) foot_cells.fill(Scalar(0));
     for (auto& foot_counts : saturated_frames_) foot_counts.fill(0U);
@@ -141,7 +167,11 @@ class FootContactDetector {
     status_ = PolicyStatus::ok;
   }
 
+  /// S of foot f, N: the midpoint of its two levels.
   [[nodiscard]] Scalar threshold(std::size_t f) const noexcept { return threshold_[f]; }
+  /// Smoothed load sum of foot f while it is the lifted (loaded) foot in single support, N.
+  [[nodiscard]] Scalar lifted_level(std::size_t f) const noexcept { return lifted_level_[f]; }
+  [[nodiscard]] Scalar loaded_level(std::size_t f) const noexcept { return loaded_level_[f]; }
   [[nodiscard]] bool loaded(std::size_t f) const noexcept { return loaded_[f]; }
   /// True while cell c of foot f is excluded as stuck at saturation.
   [[nodiscard]] bool cell_dead(std::size_t f, std::size_t c) const noexcept {
@@ -179,6 +209,8 @@ class FootContactDetector {
 
   Params params_{};
   bool valid_ = true;
+  std::array<Scalar, 2> lifted_level_{};
+  std::array<Scalar, 2> loaded_level_{};
   std::array<Scalar, 2> threshold_{};
   std::array<bool, 2> loaded_{};
   std::array<std::array<Scalar, load_cell::count>, 2> last_cell_{};
