@@ -16,12 +16,7 @@ namespace {
 
 FootContactParams<double> detector_params(const sim::Simulation& s) {
   FootContactParams<double> p;
-  p.cell_offset_N = s.load_cell_offsets_N();
-  // The default ϑ = 0.99 adapts in about 1 s: in a 3-s single support the
-  // stance foot's threshold S climbs towards its own load and the foot
-  // flickers to "lifted". A standing test holds far longer than a step, so it
-  // adapts ten times slower. Start threshold: half the weight (default).
-  p.theta = 0.999;
+  p.cell_offset_N = s.load_cell_offsets_N();  // start levels and ϑ: the defaults
   return p;
 }
 
