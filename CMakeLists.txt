@@ -11,6 +11,7 @@ option(LEGKIT_WARNINGS_AS_ERRORS "Treat warnings in legkit's own code as errors"
 option(LEGKIT_BUILD_SIMULATION "Build the MuJoCo harness, its tests and demo" ${PROJECT_IS_TOP_LEVEL})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(GNUInstallDirs)  # before the target: its install interface names CMAKE_INSTALL_INCLUDEDIR
 
 add_library(legkit INTERFACE)
 add_library(legkit::legkit ALIAS legkit)
@@ -21,7 +22,6 @@ target_compile_features(legkit INTERFACE cxx_std_20)
 target_link_libraries(legkit INTERFACE Eigen3::Eigen)
 
 # ---- install / export -------------------------------------------------------
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS legkit EXPORT legkitTargets)
 install(DIRECTORY include/legkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

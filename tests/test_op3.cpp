@@ -294,9 +294,9 @@ TEST_CASE("README example: OP3") {
   CHECK(servos.last(op3::KNEE) > 0.5);
 }
 
-TEST_CASE_TEMPLATE("OP3 closed form alone (no chain check) is exact on the OP3's chain", S, float, double) {
+TEST_CASE_TEMPLATE("OP3 with the chain check on (Newton steps on the exact chain) is exact too", S, float, double) {
   op3::LegIk<S> ik(op3::Side::left);
-  ik.check_on_chain = false;
+  ik.check_on_chain = true;  // the default (off) is covered by every other test here
   Data<op3::LegChain, S> data;
   std::mt19937 rng(67);
   double worst = 0;

@@ -63,3 +63,4 @@
 // robots
 #include "legkit/robots/fumanoid.hpp"
 #include "legkit/robots/op3.hpp"
+#include "legkit/robots/servo_units.hpp"

@@ -195,8 +195,9 @@ template <class Scalar_> class LegIk {
 
   /// Check the closed form on the exact chain (one FK) and correct it with
   /// Newton steps if needed. The closed form models every OP3 offset, so this
-  /// only guards against rounding and hand-edited chains; off saves one FK.
-  bool check_on_chain = true;
+  /// only guards against rounding and hand-edited chains; off (the default)
+  /// saves one FK, about 130 ns.
+  bool check_on_chain = false;
   int max_newton_steps = 4;  ///< assumed margin; none are taken on the OP3's own chain
 
  private:
