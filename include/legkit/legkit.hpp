@@ -3,6 +3,7 @@
 #pragma once
 
 // core
+#include "legkit/core/policy_status.hpp"
 #include "legkit/core/pose.hpp"
 #include "legkit/core/rotation.hpp"
 #include "legkit/core/scalar.hpp"
@@ -29,7 +30,6 @@
 // control
 #include "legkit/control/controller.hpp"
 #include "legkit/control/pid.hpp"
-#include "legkit/control/policy_status.hpp"
 
 // filter
 #include "legkit/filter/command_filter.hpp"

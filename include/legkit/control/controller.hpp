@@ -1,11 +1,11 @@
 // The Controller concept: a discrete-time feedback controller (P, I, D, PD,
-// PID of thesis §2.1, /work/shared/docs/thesis-digest.md §2) as a small value
+// PID of thesis §2.1) as a small value
 // type that a walker or stabiliser is templated over.
 #pragma once
 
 #include <concepts>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 
 namespace legkit {
 

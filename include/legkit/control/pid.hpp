@@ -1,13 +1,13 @@
 // Discrete-time P, I, D, PD, PI and PID controllers with explicit sample time,
 // output clamp, integral anti-windup and optional derivative on measurement.
-// Thesis §2.1 (/work/shared/docs/thesis-digest.md §2): u = Kp·e + Ki·Σe·dt + Kd·Δe/dt.
+// Thesis §2.1: u = Kp·e + Ki·Σe·dt + Kd·Δe/dt.
 #pragma once
 
 #include <cmath>
 #include <limits>
 
 #include "legkit/control/controller.hpp"
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 
 namespace legkit {
 

@@ -1,11 +1,11 @@
 // The CommandFilter concept: a stateful filter on the 3-D walk command, the
-// input stage of thesis §6.4.1 (/work/shared/docs/thesis-digest.md §5.4).
+// input stage of thesis §6.4.1.
 // Modelled by UnitMap, MovingAverage, ExponentialSmoothing, KalmanCommandFilter.
 #pragma once
 
 #include <concepts>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/walk_command.hpp"
 
 namespace legkit {

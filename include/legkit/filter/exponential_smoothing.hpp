@@ -1,9 +1,9 @@
 // Exponential smoothing of the walk command, x_t = α·x_{t−1} + (1 − α)·d_t,
-// the filter the thesis chose (§6.4.1, /work/shared/docs/thesis-digest.md §5.4).
+// the filter the thesis chose (§6.4.1).
 // Erratum applied: a LARGER α smooths MORE (the new sample weighs 1 − α).
 #pragma once
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/filter/walk_command.hpp"
 

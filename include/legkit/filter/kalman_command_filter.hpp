@@ -1,13 +1,13 @@
 // Kalman filter on the walk command with a constant-velocity model per axis,
 // the alternative the thesis compared with exponential smoothing and found no
-// better (§6.4.1, /work/shared/docs/thesis-digest.md §5.4).
+// better (§6.4.1).
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/filter/walk_command.hpp"
 

@@ -1,10 +1,10 @@
 // Moving average of the last n walk commands, x_t = (1/n)·Σ_{i=1..n} d_{t−i+1},
-// thesis §6.4.1 (/work/shared/docs/thesis-digest.md §5.4). Fixed capacity, no allocation.
+// thesis §6.4.1. Fixed capacity, no allocation.
 #pragma once
 
 #include <array>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/filter/walk_command.hpp"
 

@@ -1,9 +1,9 @@
 // Linear unit map from the behaviour's command units to walker units (SI), the
-// first input stage of thesis §6.4.1 (/work/shared/docs/thesis-digest.md §5.4):
+// first input stage of thesis §6.4.1:
 // y = scale ⊙ d + offset, per axis.
 #pragma once
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/filter/walk_command.hpp"
 

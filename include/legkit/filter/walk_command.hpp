@@ -1,6 +1,6 @@
 // The 3-D walk command (forward, sideways, turn) that the behaviour sends and
 // the input filters and speed limiters of thesis §6.4
-// (/work/shared/docs/thesis-digest.md §5.4) operate on.
+// operate on.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Box speed limit, thesis §6.4.2 (/work/shared/docs/thesis-digest.md §5.4):
+// Box speed limit, thesis §6.4.2:
 // max(|vx|/vx_max, |vy|/vy_max, |wz|/wz_max) ≤ 1, the command scaled along its
 // ray into the box. The maxima must be the COMBINED safe maxima (conservative).
 #pragma once

@@ -1,5 +1,5 @@
-// Two half-ellipsoids speed limit, the thesis' choice (§6.4.2,
-// /work/shared/docs/thesis-digest.md §5.4): (vx/vx_max)² + (vy/vy_max)² + (wz/wz_max)² ≤ 1,
+// Two half-ellipsoids speed limit, the thesis' choice (§6.4.2):
+// (vx/vx_max)² + (vy/vy_max)² + (wz/wz_max)² ≤ 1,
 // with vx_max = forward maximum for vx ≥ 0 and backward maximum for vx < 0.
 #pragma once
 

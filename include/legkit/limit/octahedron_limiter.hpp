@@ -1,5 +1,5 @@
-// Octahedron speed limit through the per-axis maxima, thesis §6.4.2
-// (/work/shared/docs/thesis-digest.md §5.4): |vx|/vx_max + |vy|/vy_max + |wz|/wz_max ≤ 1,
+// Octahedron speed limit through the per-axis maxima, thesis §6.4.2:
+// |vx|/vx_max + |vy|/vy_max + |wz|/wz_max ≤ 1,
 // vx_max chosen by the sign of vx (forward and backward maxima may differ).
 #pragma once
 

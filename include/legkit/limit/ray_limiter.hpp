@@ -1,12 +1,12 @@
 // Ray-scaling speed limiter over a gauge function on the normalised command:
 // the common machinery of the box, octahedron and half-ellipsoid limits of
-// thesis §6.4.2 (/work/shared/docs/thesis-digest.md §5.4).
+// thesis §6.4.2.
 #pragma once
 
 #include <cmath>
 #include <limits>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/walk_command.hpp"
 #include "legkit/limit/speed_limiter.hpp"
 

@@ -1,12 +1,12 @@
 // The SpeedLimiter concept and the per-axis speed maxima it is defined on:
 // the walk command is scaled along its own ray into a stable region, thesis
-// §6.4.2 (/work/shared/docs/thesis-digest.md §5.4).
+// §6.4.2.
 #pragma once
 
 #include <cmath>
 #include <concepts>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/filter/walk_command.hpp"
 
 namespace legkit {

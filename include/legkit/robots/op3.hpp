@@ -1,11 +1,11 @@
 // The ROBOTIS OP3, legkit's second reference robot: a kid-size humanoid with
-// the standard 6-DoF leg (design.md "a second robot"; its IK: six_dof_leg_ik.hpp
-// in closed form, then Newton steps on the exact chain, newton_refine.hpp).
+// the standard 6-DoF leg; its IK: six_dof_leg_ik.hpp in closed form, checked
+// on the exact chain by newton_refine.hpp if asked (LegIk::check_on_chain).
 //
 // Numbers from the MuJoCo Menagerie model robotis_op3/op3.xml (commit
 // 361161b2b9b901d8f4133cb113aa6b26c8ca1bdc, google-deepmind/mujoco_menagerie,
-// derived there from ROBOTIS' public URDF), Apache License 2.0; copied here as
-// /work/shared/data/robotis_op3/op3_nomesh.xml. Frames as in the model (REP-103);
+// derived there from ROBOTIS' public URDF), Apache License 2.0; the same model
+// without meshes ships in examples/mujoco/models/. Frames as in the model (REP-103);
 // joint angles equal the model's joint positions, signs included.
 #pragma once
 

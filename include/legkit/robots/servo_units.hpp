@@ -1,5 +1,5 @@
 // Joint radians <-> Dynamixel position ticks, the one place servo units live
-// (design.md "servo units"; thesis §4.1: RX-64 legs, RX-28 arms). Protocol 1.0
+// (thesis §4.1: RX-64 legs, RX-28 arms), in one place. Protocol 1.0
 // and 2.0 resolutions, per-joint direction and zero offset, clamping to the
 // position limits, never wrapping.
 #pragma once

@@ -1,6 +1,6 @@
 // Centre of pressure of one foot from its four load cells at known positions,
 // and the lateral load difference d = (p_bl + p_fl) − (p_br + p_fr) that feeds
-// the ankle/hip strategy (thesis §6.5.3, /work/shared/docs/thesis-digest.md §5.5).
+// the ankle/hip strategy (thesis §6.5.3).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,7 +8,7 @@
 #include <array>
 #include <cmath>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/sensors/readings.hpp"
 
 namespace legkit {

@@ -1,6 +1,6 @@
 // Fall detection from the IMU: tilt and tilt rate with hysteresis, reporting
 // the direction (forward, backward, left, right) so the walker can play the
-// matching fall motion (thesis §6.1.3, /work/shared/docs/thesis-digest.md §5.1).
+// matching fall motion (thesis §6.1.3).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/sensors/readings.hpp"
 
 namespace legkit {

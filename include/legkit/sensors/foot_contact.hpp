@@ -1,5 +1,5 @@
 // Foot contact from four load cells per foot with the adaptive threshold of
-// thesis §4.2.1 (/work/shared/docs/thesis-digest.md §5.6), in a two-level form:
+// thesis §4.2.1, in a two-level form:
 // S = the midpoint of a smoothed lifted and a smoothed loaded sum per foot,
 // each smoothed with ϑ while exactly one foot is loaded (see FootContactDetector).
 #pragma once
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "legkit/control/policy_status.hpp"
+#include "legkit/core/policy_status.hpp"
 #include "legkit/sensors/readings.hpp"
 
 namespace legkit {

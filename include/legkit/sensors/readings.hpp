@@ -1,5 +1,5 @@
 // Raw sensor readings of one walker frame as plain aggregates: four load cells
-// per foot (thesis §4.2.1, /work/shared/docs/thesis-digest.md §5.6) and an IMU.
+// per foot (thesis §4.2.1) and an IMU.
 // A simulation harness or the robot's driver fills one SensorReadings per frame.
 #pragma once
 

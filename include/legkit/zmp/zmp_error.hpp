@@ -1,6 +1,6 @@
 // Error values of the ZMP tools (LIPM, Riccati solver, preview controller, ZMP
 // reference, CoM trajectory): failure is returned as a value, never as NaN or an
-// exception (house style, /work/shared/docs/style.md "Failure is a value").
+// exception (house style: "failure is a value").
 #pragma once
 
 #include <optional>

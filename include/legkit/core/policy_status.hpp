@@ -1,6 +1,6 @@
 // Status value shared by legkit's per-frame policies (controllers, command
 // filters, speed limiters, sensor interpreters): failure as a value, never NaN
-// out (/work/shared/docs/style.md "Failure is a value").
+// out (house style: "Failure is a value").
 #pragma once
 
 #include <cstdint>
