@@ -4,6 +4,8 @@
 #include "legkit/chain/numeric_ik.hpp"
 #include "legkit/ik/fumanoid_leg_ik.hpp"
 
+#include "support/ik_checks.hpp"
+
 #include <doctest/doctest.h>
 
 #include <random>
@@ -17,6 +19,8 @@ template struct legkit::LegIkResult<float, 7>;
 template struct legkit::LegIkResult<double, 7>;
 
 namespace {
+
+using legkit::testing::rot_err;
 
 template <class S> struct Tol;
 template <> struct Tol<double> {
@@ -48,10 +52,6 @@ Vec<S, LEG_DOF> random_level_q(std::mt19937& rng, const LegIk<S>& ik, S hip_pitc
   q(HIP_PITCH) = hip_pitch;
   q(FOOT_PITCH) = -hip_pitch;
   return q;
-}
-
-template <class S> S rot_err(const Mat3<S>& A, const Mat3<S>& B) {
-  return rotation_error<double>(A.template cast<double>(), B.template cast<double>()).norm();
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include "legkit/chain/numeric_ik.hpp"
 #include "legkit/ik/six_dof_leg_ik.hpp"
 
+#include "support/ik_checks.hpp"
+
 #include <doctest/doctest.h>
 
 #include <random>
@@ -18,6 +20,8 @@ template struct legkit::LegIkResult<float, 6>;
 template struct legkit::LegIkResult<double, 6>;
 
 namespace {
+
+using legkit::testing::rot_err;
 
 template <class S> struct Tol;
 template <> struct Tol<double> {
@@ -76,10 +80,6 @@ template <class S> Vec<S, 6> random_q(std::mt19937& rng, const SixDofLegIk<S>& i
     const S knee = S(g.axis_sign[3]) * q(LEG_KNEE), ankle = S(g.axis_sign[4]) * q(LEG_ANKLE_PITCH);
     if (g.thigh * std::cos(knee + ankle) + g.shank * std::cos(ankle) > margin) return q;
   }
-}
-
-template <class S> double rot_err(const Mat3<S>& A, const Mat3<S>& B) {
-  return rotation_error<double>(A.template cast<double>(), B.template cast<double>()).norm();
 }
 
 }  // namespace
@@ -203,13 +203,7 @@ TEST_CASE("6-DoF IK: the nearest mode reaches the nearest reachable point (brute
     Pose<double> X_ours{X.R, p_ours};
     CHECK(ik.solve(X_ours).ok());
     const double ours = (p_ours - X.p).norm(), h = (ours + 0.002) / 25;
-    double brute = 1e9;
-    for (int a = -25; a <= 25; ++a)
-      for (int b = -25; b <= 25; ++b)
-        for (int c = -25; c <= 25; ++c) {
-          const Pose<double> Y{X.R, X.p + h * Vec3<double>(a, b, c)};
-          if (ik.solve(Y).ok()) brute = std::min(brute, (Y.p - X.p).norm());
-        }
+    const double brute = testing::brute_force_nearest_distance(X, h, 25, [&](const Pose<double>& Y) { return ik.solve(Y).ok(); });
     CHECK(ours <= brute + 1e-9);
     CHECK(ours >= brute - 2 * h);
     ++checked;

@@ -4,6 +4,8 @@
 #include "legkit/chain/numeric_ik.hpp"
 #include "legkit/robots/op3.hpp"
 
+#include "support/ik_checks.hpp"
+
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
@@ -20,6 +22,8 @@ template struct legkit::op3::LegLimits<float>;
 template struct legkit::op3::LegLimits<double>;
 
 namespace {
+
+using legkit::testing::rot_err;
 
 template <class S> struct Tol;
 template <> struct Tol<double> {
@@ -61,10 +65,6 @@ std::pair<Eigen::Isometry3d, Eigen::Vector3d> mj_fk(const MjBody* b, const Vec<d
   }
   X.translate(Eigen::Vector3d(0.0241, 0, -0.0305));
   return {X, moment / mass};
-}
-
-template <class S> double rot_err(const Mat3<S>& A, const Mat3<S>& B) {
-  return rotation_error<double>(A.template cast<double>(), B.template cast<double>()).norm();
 }
 
 /// A random in-limit configuration on the closed-form branch (hip 2 cm above
@@ -220,13 +220,7 @@ TEST_CASE("OP3 IK: the nearest mode reaches the nearest reachable point (brute f
     const auto r = ik.solve(X, LegIkMode::nearest);
     if (r.ok() || r.joint >= 0) continue;  // only while no joint limit binds
     const double ours = (forward_kinematics(ik.model(), data, r.q).p - X.p).norm(), h = (ours + 0.002) / 15;
-    double brute = 1e9;
-    for (int a = -15; a <= 15; ++a)
-      for (int b = -15; b <= 15; ++b)
-        for (int c = -15; c <= 15; ++c) {
-          const Pose<double> Y{X.R, X.p + h * Vec3<double>(a, b, c)};
-          if (ik.solve(Y).ok()) brute = std::min(brute, (Y.p - X.p).norm());
-        }
+    const double brute = testing::brute_force_nearest_distance(X, h, 15, [&](const Pose<double>& Y) { return ik.solve(Y).ok(); });
     CHECK(ours <= brute + 1e-9);
     CHECK(ours >= brute - 2 * h);
     ++checked;

@@ -8,38 +8,34 @@
 
 namespace legkit {
 
-/// Fills data.p_com_body, data.p_com_bar, data.subtree_mass/moment and
-/// data.p_com from the frames of the last forward_kinematics() call; returns the
-/// CoM of the chain including its base body, in the base frame. A massless
-/// chain returns the base frame origin.
+/// Fills data.subtree_moment, data.p_com_bar (parallelograms) and data.p_com
+/// from the frames of the last forward_kinematics() call; returns the CoM of
+/// the chain including its base body, in the base frame. A massless chain
+/// returns the base frame origin.
 template <class Chain_, class Scalar_>
 const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
                                     Data<Chain_, Scalar_>& data) {
-  Scalar_ m_distal(0);
-  Vec3<Scalar_> moment_distal = Vec3<Scalar_>::Zero();
+  Vec3<Scalar_> moment_distal = Vec3<Scalar_>::Zero();  // Σ m·p of the bodies beyond
   detail::static_for_reverse<Chain_::n_joints>([&](auto I) {
     constexpr std::size_t i = decltype(I)::value;
     using Joint = typename Chain_::template joint<i>;
     const detail::JointModel<Scalar_>& j = model.joints[i];
     const Pose<Scalar_>& X = data.X_BaseBody[i];
-    data.p_com_body[i].noalias() = X.R * j.com;
-    data.p_com_body[i] += X.p;
-    m_distal += j.mass;
-    moment_distal += j.mass * data.p_com_body[i];
+    // m·(R·c + p) = R·(m·c) + m·p: the body's first moment, c never formed.
+    if (j.has_mass) {
+      if (!j.com_at_origin) moment_distal.noalias() += X.R * j.mass_com;
+      moment_distal += j.mass * X.p;
+    }
     if constexpr (Joint::kind == JointKind::parallelogram) {
       // The bars turn with q about the axis through p_axis.
-      data.p_com_bar[i].noalias() =
+      const Vec3<Scalar_> c_rel =
           X.R * detail::rotate_vector<Joint::axis>(j.bar_com, data.cos_q[i], data.sin_q[i]);
-      data.p_com_bar[i] += data.p_axis[i];
-      m_distal += j.bar_mass;
+      data.p_com_bar[i] = data.p_axis[i] + c_rel;
       moment_distal += j.bar_mass * data.p_com_bar[i];
-    } else {
-      data.p_com_bar[i] = X.p;
     }
-    data.subtree_mass[i] = m_distal;
     data.subtree_moment[i] = moment_distal;
   });
-  const Scalar_ m_total = m_distal + model.base_mass;
+  const Scalar_ m_total = model.total_mass;
   if (m_total > Scalar_(0)) {
     data.p_com = (moment_distal + model.base_mass * model.base_com) / m_total;
   } else {
@@ -62,7 +58,7 @@ void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar
     constexpr int k = Chain_::dof_index[i];
     if constexpr (k >= 0) {
       const Vec3<Scalar_>& z = data.axis[i];
-      const Scalar_ m = data.subtree_mass[i];
+      const Scalar_ m = model.subtree_mass[i];
       if constexpr (Joint::kind == JointKind::revolute || Joint::kind == JointKind::dh_revolute) {
         J.col(k) = inv_m * z.cross(data.subtree_moment[i] - m * data.p_axis[i]);
       } else if constexpr (Joint::kind == JointKind::parallelogram) {

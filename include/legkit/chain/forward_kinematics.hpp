@@ -9,11 +9,16 @@
 namespace legkit {
 namespace detail {
 
-/// The joint frame: parent body frame moved by the joint's placement.
+/// The joint frame: parent body frame moved by the joint's placement (the
+/// common cases, no rotation or no offset, skip their products).
 template <class S>
 void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) {
-  X_joint.p.noalias() = X_parent.R * j.p0;
-  X_joint.p += X_parent.p;
+  if (j.p0_is_zero) {
+    X_joint.p = X_parent.p;
+  } else {
+    X_joint.p.noalias() = X_parent.R * j.p0;
+    X_joint.p += X_parent.p;
+  }
   if (j.R0_is_identity) {
     X_joint.R = X_parent.R;
   } else {
@@ -21,26 +26,39 @@ void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) {
   }
 }
 
-template <class Joint, class S, class Chain>
+/// The first joint's frame: its placement in the base frame.
+template <class S> void place_first(const JointModel<S>& j, Pose<S>& X_joint) {
+  X_joint.p = j.p0;
+  X_joint.R = j.R0;
+}
+
+template <class Joint, bool First, class S, class Chain>
 void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<Chain, S>& d,
              std::size_t i) {
   using std::cos; using std::sin;
   Pose<S>& X = d.X_BaseBody[i];
+  const auto place = [&] {
+    if constexpr (First) {
+      place_first(j, X);
+    } else {
+      detail::place(j, X_parent, X);
+    }
+  };
   if constexpr (Joint::kind == JointKind::fixed) {
-    place(j, X_parent, X);
+    place();
   } else if constexpr (Joint::kind == JointKind::revolute) {
-    place(j, X_parent, X);
+    place();
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
     d.p_axis[i] = X.p;
     const S c = cos(q), s = S(Joint::sign) * sin(q);
     detail::post_rotate<Joint::axis>(X.R, c, s);
   } else if constexpr (Joint::kind == JointKind::prismatic) {
-    place(j, X_parent, X);
+    place();
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
     d.p_axis[i] = X.p;
     X.p += d.axis[i] * q;
   } else if constexpr (Joint::kind == JointKind::parallelogram) {
-    place(j, X_parent, X);
+    place();
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
     d.p_axis[i] = X.p;
     d.cos_q[i] = S(cos(q));
@@ -76,7 +94,7 @@ const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
     constexpr int k = Chain_::dof_index[i];
     const Pose<Scalar_>& X_parent = i == 0 ? X_identity : data.X_BaseBody[i == 0 ? 0 : i - 1];
     const Scalar_ qi = k >= 0 ? Scalar_(q(k >= 0 ? k : 0)) : Scalar_(0);
-    detail::fk_step<Joint>(model.joints[i], X_parent, qi, data, i);
+    detail::fk_step<Joint, i == 0>(model.joints[i], X_parent, qi, data, i);
   });
   return data.X_BaseTip();
 }

@@ -16,11 +16,15 @@ template <class S> struct JointModel {
   Mat3<S> R0 = Mat3<S>::Identity();  ///< placement rotation (or DH: unused)
   Vec3<S> p0 = Vec3<S>::Zero();      ///< placement translation
   bool R0_is_identity = true;        ///< skip a 3×3 product when the placement only translates
+  bool p0_is_zero = true;            ///< skip the translation when the joint sits at its parent's origin
   Vec3<S> bar = Vec3<S>::Zero();     ///< parallelogram bar vector
   S dh_theta{}, dh_d{}, dh_r{}, dh_cos_alpha{1}, dh_sin_alpha{};
   S lower{}, upper{};
   S mass{};
   Vec3<S> com = Vec3<S>::Zero();
+  Vec3<S> mass_com = Vec3<S>::Zero();  ///< mass·com, the body's first moment in its frame
+  bool has_mass = false;               ///< skip massless bodies in the CoM pass
+  bool com_at_origin = true;           ///< skip the rotation of a CoM at the frame origin
   S bar_mass{};
   Vec3<S> bar_com = Vec3<S>::Zero();
 };
@@ -51,6 +55,7 @@ template <class Chain_, class Scalar_> class Model {
       j.R0_is_identity = o.roll == G(0) && o.pitch == G(0) && o.yaw == G(0);
       j.R0 = rpy(S(o.roll), S(o.pitch), S(o.yaw));
       j.p0 = Vec3<Scalar_>(S(o.x), S(o.y), S(o.z));
+      j.p0_is_zero = o.x == G(0) && o.y == G(0) && o.z == G(0);
       j.bar = Vec3<Scalar_>(S(jg.bar[0]), S(jg.bar[1]), S(jg.bar[2]));
       j.dh_theta = S(jg.dh.theta);
       j.dh_d = S(jg.dh.d);
@@ -61,6 +66,9 @@ template <class Chain_, class Scalar_> class Model {
       j.upper = S(jg.limits.upper);
       j.mass = S(jg.body.mass);
       j.com = Vec3<Scalar_>(S(jg.body.com[0]), S(jg.body.com[1]), S(jg.body.com[2]));
+      j.mass_com = j.mass * j.com;
+      j.has_mass = jg.body.mass != G(0);
+      j.com_at_origin = jg.body.com[0] == G(0) && jg.body.com[1] == G(0) && jg.body.com[2] == G(0);
       // Only a parallelogram has bars that turn on their own.
       const bool has_bars = Chain_::kinds[i] == JointKind::parallelogram;
       j.bar_mass = has_bars ? S(jg.bar_body.mass) : Scalar_(0);
@@ -72,12 +80,19 @@ template <class Chain_, class Scalar_> class Model {
         q_upper(k) = j.upper;
       }
     }
+    // The mass each joint carries (its own bars included) depends on no q.
+    Scalar_ m_distal(0);
+    for (std::size_t i = n_joints; i-- > 0;) {
+      m_distal += joints[i].mass + joints[i].bar_mass;
+      subtree_mass[i] = m_distal;
+    }
   }
 
   std::array<detail::JointModel<Scalar_>, n_joints> joints{};
   Scalar_ base_mass{};
   Vec3<Scalar_> base_com = Vec3<Scalar_>::Zero();
   Scalar_ total_mass{};
+  std::array<Scalar_, n_joints> subtree_mass{};  ///< mass carried by joint i (bodies i.., bars i..)
   Configuration q_lower = Configuration::Zero();
   Configuration q_upper = Configuration::Zero();
 
@@ -108,10 +123,8 @@ template <class Chain_, class Scalar_> struct Data {
   std::array<Vec3<Scalar_>, n_joints> p_axis{};          ///< a point on the joint axis
   std::array<Scalar_, n_joints> cos_q{};                 ///< parallelograms: cos, sign·sin of q
   std::array<Scalar_, n_joints> sin_q{};
-  std::array<Vec3<Scalar_>, n_joints> p_com_body{};      ///< each body's CoM (after com())
-  std::array<Vec3<Scalar_>, n_joints> p_com_bar{};       ///< parallelogram bars' CoM (after com())
-  std::array<Scalar_, n_joints> subtree_mass{};          ///< mass carried by joint i (after com())
-  std::array<Vec3<Scalar_>, n_joints> subtree_moment{};  ///< sum m·p of that mass (after com())
+  std::array<Vec3<Scalar_>, n_joints> p_com_bar{};       ///< parallelograms: the bars' CoM (after center_of_mass())
+  std::array<Vec3<Scalar_>, n_joints> subtree_moment{};  ///< Σ m·p of the mass joint i carries (after center_of_mass())
   Vec3<Scalar_> p_com = Vec3<Scalar_>::Zero();           ///< chain CoM (after com())
 
   /// The tip: the last joint's distal frame.
