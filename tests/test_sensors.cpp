@@ -239,7 +239,7 @@ TEST_CASE_TEMPLATE("foot contact: no events while the robot is carried (both fee
     for (std::size_t f = 0; f < 2; ++f) {
       CHECK(detector.lifted_level(f) == params.lifted_start_N[f]);
       CHECK(detector.loaded_level(f) == params.loaded_start_N[f]);
-      CHECK(detector.threshold(f) == S(0.5) * (params.lifted_start_N[f] + params.loaded_start_N[f]));
+      CHECK(detector.threshold(f) == params.lifted_start_N[f] + params.threshold_fraction * (params.loaded_start_N[f] - params.lifted_start_N[f]));
     }
   }
 }
@@ -423,4 +423,33 @@ TEST_CASE_TEMPLATE("fall detection: NaN/inf hold the state; invalid params; acce
   CHECK(legkit::tilt_from_accelerometer(Eigen::Matrix<S, 3, 1>(Eigen::Matrix<S, 3, 1>::Zero())).isZero());
   const Eigen::Matrix<S, 3, 1> nan_accel(std::numeric_limits<S>::quiet_NaN(), S(0), S(9.81));
   CHECK(legkit::tilt_from_accelerometer(nan_accel).isZero());
+}
+
+TEST_CASE_TEMPLATE("Contact: threshold_fraction places S between the levels; 0.3 reads double stance as both loaded", S, float, double) {
+  legkit::FootContactParams<S> p;
+  p.lifted_start_N = {S(2), S(2)};
+  p.loaded_start_N = {S(48), S(48)};
+  legkit::FootLoadCells<S> half;  // each foot carries half the weight, split over its cells
+  for (auto& c : half.load_N) c = S(25) / S(4);
+  SUBCASE("the thesis' mean: S = 25 N, half the weight is not above S + h") {
+    legkit::FootContactDetector<S> d(p);
+    CHECK(d.threshold(0) == doctest::Approx(25.0));
+    for (int k = 0; k < 50; ++k) d.update(0.01 * k, half, half);
+    CHECK_FALSE(d.loaded(0));
+    CHECK_FALSE(d.loaded(1));
+  }
+  SUBCASE("f = 0.3: S = 15.8 N, both feet loaded, and S frozen in double support") {
+    p.threshold_fraction = S(0.3);
+    legkit::FootContactDetector<S> d(p);
+    CHECK(d.threshold(0) == doctest::Approx(2.0 + 0.3 * 46.0));
+    for (int k = 0; k < 50; ++k) d.update(0.01 * k, half, half);
+    CHECK(d.loaded(0));
+    CHECK(d.loaded(1));
+    CHECK(d.threshold(0) == doctest::Approx(2.0 + 0.3 * 46.0));
+  }
+  SUBCASE("outside (0, 1) is an invalid configuration") {
+    p.threshold_fraction = S(1);
+    legkit::FootContactDetector<S> d(p);
+    CHECK(d.update(0.0, half, half).status == legkit::PolicyStatus::invalid_config);
+  }
 }

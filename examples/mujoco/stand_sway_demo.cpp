@@ -59,6 +59,7 @@ int main(int argc, char** argv) try {
   sim::PoseScript script(poser, sim::PoseScript::sway(a, period_s, cycles, 1.0));
   legkit::FootContactParams<double> contact_params;
   contact_params.cell_offset_N = s.load_cell_offsets_N();
+  contact_params.threshold_fraction = 0.3;  // standing on both feet reads as both loaded
   legkit::FootContactDetector<double> contact(contact_params);
   double com_y_min = 1e9, com_y_max = -1e9, margin_min = 1e9;
   // Load per foot (cells, offsets removed) when the CoM target is at each extreme.

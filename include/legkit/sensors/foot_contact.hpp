@@ -1,6 +1,6 @@
 // Foot contact from four load cells per foot with the adaptive threshold of
 // thesis §4.2.1, in a two-level form:
-// S = the midpoint of a smoothed lifted and a smoothed loaded sum per foot,
+// S between a smoothed lifted and a smoothed loaded sum per foot (the midpoint),
 // each smoothed with ϑ while exactly one foot is loaded (see FootContactDetector).
 #pragma once
 
@@ -34,6 +34,11 @@ struct FootContactParams {
   /// over a walk a level sees about every other such frame. Default 0.99 per
   /// update, a time constant of about 1 s of that state at 100 frames/s (assumed).
   Scalar_ theta = Scalar_(0.99);
+  /// Where S lies between the two levels: S = lifted + f·(loaded − lifted).
+  /// The thesis takes the mean (f = ½, §4.2.1). A robot standing on both feet
+  /// carries about half its weight on each, right at that S, so double stance
+  /// reads as noise decides; f ≈ 0.3 reads it as both loaded (assumed; tune).
+  Scalar_ threshold_fraction = Scalar_(0.5);
   /// Hysteresis, N: a foot becomes loaded above S + h and lifted below S − h
   /// (assumed: about 2% of the robot's weight; keeps sensor noise from chattering).
   Scalar_ hysteresis_N = Scalar_(1.0);
@@ -51,7 +56,8 @@ struct FootContactParams {
   [[nodiscard]] bool valid() const noexcept {
     using std::isfinite;
     bool ok = isfinite(theta) && theta >= Scalar_(0) && theta <= Scalar_(1) && isfinite(hysteresis_N) &&
-              hysteresis_N >= Scalar_(0) && !(cell_saturation_N != cell_saturation_N);
+              hysteresis_N >= Scalar_(0) && !(cell_saturation_N != cell_saturation_N) &&
+              threshold_fraction > Scalar_(0) && threshold_fraction < Scalar_(1);
     for (std::size_t f = 0; f < 2; ++f)
       ok = ok && isfinite(lifted_start_N[f]) && isfinite(loaded_start_N[f]) && loaded_start_N[f] > lifted_start_N[f];
     for (const auto& foot_offsets : cell_offset_N)
@@ -141,7 +147,7 @@ class FootContactDetector {
       for (std::size_t f = 0; f < 2; ++f) {
         Scalar& level = loaded_[f] ? loaded_level_[f] : lifted_level_[f];
         level = params_.theta * level + (Scalar(1) - params_.theta) * sum[f];
-        threshold_[f] = Scalar(0.5) * (lifted_level_[f] + loaded_level_[f]);
+        threshold_[f] = between(f);
       }
     }
     previous_sum_ = sum;
@@ -157,7 +163,7 @@ class FootContactDetector {
   void reset() noexcept {
     lifted_level_ = params_.lifted_start_N;
     loaded_level_ = params_.loaded_start_N;
-    for (std::size_t f = 0; f < 2; ++f) threshold_[f] = Scalar(0.5) * (lifted_level_[f] + loaded_level_[f]);
+    for (std::size_t f = 0; f < 2; ++f) threshold_[f] = between(f);
     loaded_ = {false, false};
     for (auto& foot_cells : last_cell_) foot_cells.fill(Scalar(0));
     for (auto& foot_counts : saturated_frames_) foot_counts.fill(0U);
@@ -167,7 +173,7 @@ class FootContactDetector {
     status_ = PolicyStatus::ok;
   }
 
-  /// S of foot f, N: the midpoint of its two levels.
+  /// S of foot f, N: between its two levels at threshold_fraction.
   [[nodiscard]] Scalar threshold(std::size_t f) const noexcept { return threshold_[f]; }
   /// Smoothed load sum of foot f while it is the lifted (loaded) foot in single support, N.
   [[nodiscard]] Scalar lifted_level(std::size_t f) const noexcept { return lifted_level_[f]; }
@@ -209,6 +215,10 @@ class FootContactDetector {
 
   Params params_{};
   bool valid_ = true;
+  Scalar between(std::size_t f) const noexcept {
+    return lifted_level_[f] + params_.threshold_fraction * (loaded_level_[f] - lifted_level_[f]);
+  }
+
   std::array<Scalar, 2> lifted_level_{};
   std::array<Scalar, 2> loaded_level_{};
   std::array<Scalar, 2> threshold_{};
