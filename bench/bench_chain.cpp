@@ -147,8 +147,9 @@ template <class Chain_> void BM_KdlLmaIk(benchmark::State& state) {
   const Model<Chain_, double> model(geometry_of<Chain_>());
   Data<Chain_, double> data;
   const KdlChain kdl = make_kdl_chain(model);
-  Eigen::Matrix<double, 6, 1> L;
-  L << 1, 1, 1, 0.1, 0.1, 0.1;  // the same rotation weight as legkit's PoseTask
+  // Unit weights and eps 1e-6: KDL stops when |(dp, dr)| < 1e-6, the same
+  // 1e-6 m / 1e-6 rad that legkit's default IkOptions ask for.
+  const Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
   KDL::ChainIkSolverPos_LMA solver(kdl.chain, L, 1e-6, 500, 1e-15);
   std::vector<KDL::Frame> targets;
   std::vector<KDL::JntArray> seeds;

@@ -168,8 +168,8 @@ template <class P> void BM_Kdl(benchmark::State& state, P (*make)(), int solver_
   Data<typename decltype(p.model)::Chain, double> data;
   const KdlChain kdl = make_kdl_chain(p.model);
   const unsigned n = kdl.chain.getNrOfJoints();
-  Eigen::Matrix<double, 6, 1> L;
-  L << 1, 1, 1, 0.1, 0.1, 0.1;  // the same rotation weight as legkit's PoseTask
+  // Unit weights and eps 1e-6: the same 1e-6 m / 1e-6 rad as legkit's IK.
+  const Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
   KDL::ChainIkSolverPos_LMA lma(kdl.chain, L, 1e-6, 500, 1e-15);
   KDL::ChainFkSolverPos_recursive fk(kdl.chain);
   KDL::ChainIkSolverVel_pinv vel(kdl.chain);
@@ -190,8 +190,12 @@ template <class P> void BM_Kdl(benchmark::State& state, P (*make)(), int solver_
   for (auto _ : state) {
     const std::size_t k = i++ % kTargets;
     const int rc = solver_kind == 0 ? lma.CartToJnt(seeds[k], targets[k], out) : nr_jl.CartToJnt(seeds[k], targets[k], out);
-    ok += rc >= 0;
     benchmark::DoNotOptimize(out.data.data());
+    state.PauseTiming();  // success = the answer really is at the target, as for legkit
+    KDL::Frame F;
+    fk.JntToCart(out, F);
+    ok += rc >= 0 && (F.p - targets[k].p).Norm() <= 1e-6 && KDL::diff(F.M, targets[k].M).Norm() <= 1e-6;
+    state.ResumeTiming();
   }
   state.counters["success"] = double(ok) / double(i);
 }
