@@ -110,6 +110,28 @@ template <class Chain_, class S> void BM_NumericIk(benchmark::State& state) {
   state.counters["success"] = double(ok) / double(n);
 }
 
+/// The worst case a caller can meet: targets 0.8 m away, beyond the leg's
+/// reach, from the nominal stance, with the default restarts.
+void BM_NumericIkUnreachable(benchmark::State& state) {
+  const Model<FumanoidLeg, double> model(geometry_of<FumanoidLeg>());
+  Data<FumanoidLeg, double> data;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Pose<double>> targets(kConfigs);
+  for (auto& X : targets) X.p = Vec3<double>(u(rng), u(rng), u(rng)).normalized() * 0.8;
+  const auto seed = fumanoid::nominal_stance<double>();
+  std::size_t i = 0, failed = 0, n = 0;
+  for (auto _ : state) {
+    PoseTask<double> task;
+    task.X_target = targets[i++ % kConfigs];
+    const auto r = solve_ik(model, data, seed, IkOptions<double>{}, task);
+    failed += !r.ok();
+    ++n;
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["reported_failure"] = double(failed) / double(n);
+}
+
 template <class Chain_> void BM_KdlFk(benchmark::State& state) {
   const Model<Chain_, double> model(geometry_of<Chain_>());
   const KdlChain kdl = make_kdl_chain(model);
@@ -210,6 +232,7 @@ BENCHMARK(BM_ComJacobian<FumanoidLeg, float>)->Name("Chain/ComJacobian/fumanoid/
 BENCHMARK(BM_NumericIk<FumanoidLeg, double>)->Name("Chain/NumericIk/fumanoid/double");
 BENCHMARK(BM_NumericIk<FumanoidLeg, float>)->Name("Chain/NumericIk/fumanoid/float");
 BENCHMARK(BM_KdlLmaIk<FumanoidLeg>)->Name("Chain/NumericIk/fumanoid/KDL_LMA");
+BENCHMARK(BM_NumericIkUnreachable)->Name("Chain/NumericIk/fumanoid/unreachable/double");
 BENCHMARK(BM_Fk<SixDofLeg, double>)->Name("Chain/Fk/sixdof/double");
 BENCHMARK(BM_KdlFk<SixDofLeg>)->Name("Chain/Fk/sixdof/KDL");
 BENCHMARK(BM_Jacobian<SixDofLeg, double>)->Name("Chain/Jacobian/sixdof/double");

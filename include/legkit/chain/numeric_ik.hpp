@@ -28,13 +28,17 @@ constexpr const char* to_string(IkStatus s) noexcept {
 }
 
 template <class Scalar_> struct IkOptions {
-  int max_iterations = 100;                   ///< assumed; warm seeds need 3-10
+  /// Steps tried per descent (each one FK plus the tasks), accepted or not.
+  /// Worst case of a call: (1 + restarts)·(max_iterations + 1) evaluations
+  /// (a 7-DoF leg here: about 3 µs each). Assumed; warm seeds need 3-10.
+  int max_iterations = 100;
   Scalar_ tolerance_position = Scalar_(1e-6);  ///< m
   Scalar_ tolerance_rotation = Scalar_(1e-6);  ///< rad
   Scalar_ damping = Scalar_(1e-4);             ///< initial LM damping λ (squared units of e)
   Scalar_ max_step = Scalar_(0.5);             ///< rad (or m) per joint per iteration
   /// Further attempts from deterministic spread seeds when the first one ends
   /// in a local minimum (e.g. against a joint limit); the best result wins.
+  /// For a hard per-frame budget from a warm seed, 0.
   int restarts = 4;
   /// Bit k set: DoF k stays at its seed value (e.g. the FUmanoid's HIP_PITCH
   /// and FOOT_PITCH, held constant by the walker, thesis §5.1).
@@ -147,60 +151,71 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
   S lambda = options.damping;
   const S lambda_max = S(1e8);
   result.status = IkStatus::no_convergence;
+  // Every tried step is one iteration (one FK and task evaluation), accepted
+  // or not, so max_iterations bounds the work exactly.
+  Q g;
+  Mat<S, N, N> H;
+  Eigen::Matrix<bool, N, 1> frozen;
+  bool linearised = false;  // g, H and the active set belong to the current q
+  // Stagnation: accepted steps that cut the cost by less than this share, five
+  // in a row, mean the error cannot be driven to zero (an unreachable target).
+  const S stall_share = S(100) * std::numeric_limits<S>::epsilon() > S(1e-8)
+                            ? S(100) * std::numeric_limits<S>::epsilon() : S(1e-8);
+  int stalls = 0;
   for (int it = 0; it < options.max_iterations; ++it) {
-    if (converged(err)) {
-      result.status = IkStatus::converged;
+    if (converged(err)) break;
+    if (lambda >= lambda_max) {  // no step, however short, reduces the error
+      result.status = IkStatus::singular;
       break;
     }
+    if (!linearised) {
+      g.noalias() = J.transpose() * e;  // descent direction of the cost
+      H.noalias() = J.transpose() * J;
+      // Active set: a joint at a limit that the step would push further out stays put.
+      for (int k = 0; k < N; ++k)
+        frozen(k) = ((options.locked >> k) & 1ull) != 0 ||
+                    (result.q(k) <= model.q_lower(k) && g(k) < S(0)) ||
+                    (result.q(k) >= model.q_upper(k) && g(k) > S(0));
+      linearised = true;
+    }
+    Mat<S, N, N> A = H;
+    Q dq = g;
+    for (int k = 0; k < N; ++k) {
+      A(k, k) += lambda * (S(1) + H(k, k));
+      if (frozen(k)) {
+        A.row(k).setZero();
+        A.col(k).setZero();
+        A(k, k) = S(1);
+        dq(k) = S(0);
+      }
+    }
+    const bool solved = detail::cholesky_solve(A, dq);
+    const S step = dq.template lpNorm<Eigen::Infinity>();
+    if (!solved || !detail::is_finite(step)) {
+      lambda *= S(10);
+      continue;
+    }
+    if (step > options.max_step) dq *= options.max_step / step;
+    const Q q_new = model.clamp(result.q + dq);
     result.iterations = it + 1;
-    const Q g = J.transpose() * e;  // descent direction of the cost
-    Mat<S, N, N> H = J.transpose() * J;
-    // Active set: a joint at a limit that the step would push further out stays put.
-    Eigen::Matrix<bool, N, 1> frozen;
-    for (int k = 0; k < N; ++k)
-      frozen(k) = ((options.locked >> k) & 1ull) != 0 ||
-                  (result.q(k) <= model.q_lower(k) && g(k) < S(0)) ||
-                  (result.q(k) >= model.q_upper(k) && g(k) > S(0));
-    bool accepted = false;
-    while (!accepted && lambda < lambda_max) {
-      Mat<S, N, N> A = H;
-      Q b = g;
-      for (int k = 0; k < N; ++k) {
-        A(k, k) += lambda * (S(1) + H(k, k));
-        if (frozen(k)) {
-          A.row(k).setZero();
-          A.col(k).setZero();
-          A(k, k) = S(1);
-          b(k) = S(0);
-        }
+    forward_kinematics(model, data, q_new);
+    Mat<S, R, 1> e_new;
+    Mat<S, R, N> J_new;
+    const detail::StackError<S> err_new = detail::evaluate_stack(model, data, e_new, J_new, tasks...);
+    if (detail::is_finite(err_new.cost) && err_new.cost < err.cost) {
+      stalls = err.cost - err_new.cost < stall_share * err.cost ? stalls + 1 : 0;
+      result.q = q_new;
+      e = e_new;
+      J = J_new;
+      err = err_new;
+      lambda = lambda * S(0.3) < S(1e-12) ? S(1e-12) : lambda * S(0.3);
+      linearised = false;
+      if (stalls >= 5 && !converged(err)) {
+        result.status = IkStatus::singular;
+        break;
       }
-      Q dq = b;
-      const bool solved = detail::cholesky_solve(A, dq);
-      const S step = dq.template lpNorm<Eigen::Infinity>();
-      if (!solved || !detail::is_finite(step)) {
-        lambda *= S(10);
-        continue;
-      }
-      if (step > options.max_step) dq *= options.max_step / step;
-      const Q q_new = model.clamp(result.q + dq);
-      forward_kinematics(model, data, q_new);
-      Mat<S, R, 1> e_new;
-      Mat<S, R, N> J_new;
-      const detail::StackError<S> err_new = detail::evaluate_stack(model, data, e_new, J_new, tasks...);
-      if (detail::is_finite(err_new.cost) && err_new.cost < err.cost) {
-        result.q = q_new;
-        e = e_new;
-        J = J_new;
-        err = err_new;
-        lambda = lambda * S(0.3) < S(1e-12) ? S(1e-12) : lambda * S(0.3);
-        accepted = true;
-      } else {
-        lambda *= S(10);
-      }
-    }
-    if (!accepted) {
-      result.status = converged(err) ? IkStatus::converged : IkStatus::singular;
-      break;
+    } else {
+      lambda *= S(10);
     }
   }
   if (result.status == IkStatus::no_convergence && converged(err)) result.status = IkStatus::converged;
