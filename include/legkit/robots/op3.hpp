@@ -153,9 +153,10 @@ constexpr SixDofLegGeometry<Scalar_> six_dof_geometry(Side side, const LegLimits
   return g;
 }
 
-/// OP3 leg IK: the closed-form 6-DoF solution (hip offset included), checked
-/// and, if needed, corrected by Newton steps on the exact chain to 1e-12 m/rad
-/// (double). Holds its FK workspace, so use one instance per thread.
+/// OP3 leg IK: the closed-form 6-DoF solution (hip offset included, exact on
+/// the OP3's chain); with check_on_chain also checked and, if needed, corrected
+/// by Newton steps on the exact chain to 1e-12 m/rad (double). Holds its FK
+/// workspace, so use one instance per thread.
 template <class Scalar_> class LegIk {
  public:
   using Result = LegIkResult<Scalar_, LEG_DOF>;
