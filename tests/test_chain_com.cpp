@@ -85,3 +85,18 @@ TEST_CASE("The default FUmanoid reaches a 10 cm forward step from its stance hei
     CHECK(r.ok());
   }
 }
+
+TEST_CASE("The default FUmanoid joint limits lie inside the servos' 300° (thesis §4.1)") {
+  const double half_range = 150.0 * pi_v<double> / 180.0;
+  for (const auto side : {fumanoid::Side::left, fumanoid::Side::right}) {
+    const Model<fumanoid::LegChain, double> leg(fumanoid::leg_geometry<double>(side));
+    for (int k = 0; k < fumanoid::LEG_DOF; ++k) {
+      CHECK(leg.q_lower(k) < leg.q_upper(k));
+      CHECK(leg.q_lower(k) > -half_range);
+      CHECK(leg.q_upper(k) < half_range);
+      // The nominal stance is inside the limits, with room to move.
+      CHECK(fumanoid::nominal_stance<double>()(k) > leg.q_lower(k));
+      CHECK(fumanoid::nominal_stance<double>()(k) < leg.q_upper(k));
+    }
+  }
+}
