@@ -61,3 +61,25 @@ TEST_CASE("PositionTask alone: the sole's origin, any orientation") {
   CHECK(r.ok());
   CHECK((data.X_BaseTip().p - task.p_target).norm() < 1e-6);
 }
+
+TEST_CASE("Every per-frame algorithm of the chain layer is noexcept") {
+  const Model<fumanoid::LegChain, double> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  const auto robot = fumanoid::make_robot<double>();
+  Data<fumanoid::LegChain, double> data;
+  BipedData<fumanoid::LegChain, double> bdata;
+  const Vec<double, 7> q = fumanoid::nominal_stance<double>();
+  Mat<double, 6, 7> J;
+  Mat<double, 3, 7> Jc, Jr;
+  const PoseTask<double> pose{};
+  const ComTask<double> com{};
+  static_assert(noexcept(forward_kinematics(model, data, q)));
+  static_assert(noexcept(jacobian(model, data, q, J)));
+  static_assert(noexcept(tip_jacobian(data, J)));
+  static_assert(noexcept(center_of_mass(model, data, q)));
+  static_assert(noexcept(com_jacobian(model, data, q, Jc)));
+  static_assert(noexcept(solve_ik(model, data, q, IkOptions<double>{}, pose, com)));
+  static_assert(noexcept(center_of_mass(robot, bdata, q, q)));
+  static_assert(noexcept(com_jacobian(robot, bdata, Jc, Jr)));
+  static_assert(noexcept(model.clamp(q)));
+  CHECK(model.within_limits(q));
+}

@@ -9,7 +9,7 @@ namespace legkit {
 
 /// The mass-weighted combination of bodies given in one frame.
 template <class Scalar_, std::size_t N>
-constexpr Inertial<Scalar_> combine(const std::array<Inertial<Scalar_>, N>& bodies) {
+constexpr Inertial<Scalar_> combine(const std::array<Inertial<Scalar_>, N>& bodies) noexcept {
   Inertial<Scalar_> out{};
   for (const auto& b : bodies) out.mass += b.mass;
   if (out.mass > Scalar_(0))
@@ -53,7 +53,7 @@ template <class LegChain_, class Scalar_, class DL, class DR>
 const Vec3<Scalar_>& center_of_mass(const Biped<LegChain_, Scalar_>& robot,
                                     BipedData<LegChain_, Scalar_>& data,
                                     const Eigen::MatrixBase<DL>& q_left,
-                                    const Eigen::MatrixBase<DR>& q_right) {
+                                    const Eigen::MatrixBase<DR>& q_right) noexcept {
   const Vec3<Scalar_> c_l = center_of_mass(robot.left, data.left, q_left);
   const Vec3<Scalar_> c_r = center_of_mass(robot.right, data.right, q_right);
   data.p_com = (robot.upper_mass * robot.upper_com + robot.left.total_mass * c_l +
@@ -66,7 +66,7 @@ const Vec3<Scalar_>& center_of_mass(const Biped<LegChain_, Scalar_>& robot,
 /// Jacobian weighted by its share of the total mass.
 template <class LegChain_, class Scalar_, class JL, class JR>
 void com_jacobian(const Biped<LegChain_, Scalar_>& robot, const BipedData<LegChain_, Scalar_>& data,
-                  Eigen::MatrixBase<JL>& Jl, Eigen::MatrixBase<JR>& Jr) {
+                  Eigen::MatrixBase<JL>& Jl, Eigen::MatrixBase<JR>& Jr) noexcept {
   com_jacobian(robot.left, data.left, Jl);
   com_jacobian(robot.right, data.right, Jr);
   Jl *= robot.left.total_mass / robot.total_mass;

@@ -14,7 +14,7 @@ namespace legkit {
 /// returns the base frame origin.
 template <class Chain_, class Scalar_>
 const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
-                                    Data<Chain_, Scalar_>& data) {
+                                    Data<Chain_, Scalar_>& data) noexcept {
   Vec3<Scalar_> moment_distal = Vec3<Scalar_>::Zero();  // Σ m·p of the bodies beyond
   detail::static_for_reverse<Chain_::n_joints>([&](auto I) {
     constexpr std::size_t i = decltype(I)::value;
@@ -48,7 +48,7 @@ const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
 /// center_of_mass() call. A massless chain gives a zero Jacobian.
 template <class Chain_, class Scalar_, class Derived>
 void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar_>& data,
-                  Eigen::MatrixBase<Derived>& J) {
+                  Eigen::MatrixBase<Derived>& J) noexcept {
   static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == Chain_::dof,
                 "J is 3 x dof");
   const Scalar_ inv_m = model.total_mass > Scalar_(0) ? Scalar_(1) / model.total_mass : Scalar_(0);
@@ -76,7 +76,7 @@ void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar
 template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
 const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                                   const Eigen::MatrixBase<DerivedQ>& q,
-                                  Eigen::MatrixBase<DerivedJ>& J) {
+                                  Eigen::MatrixBase<DerivedJ>& J) noexcept {
   forward_kinematics(model, data, q);
   center_of_mass(model, data);
   com_jacobian(model, data, J);
@@ -87,7 +87,7 @@ const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chai
 template <class Chain_, class Scalar_, class DerivedQ>
 const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
                                     Data<Chain_, Scalar_>& data,
-                                    const Eigen::MatrixBase<DerivedQ>& q) {
+                                    const Eigen::MatrixBase<DerivedQ>& q) noexcept {
   forward_kinematics(model, data, q);
   return center_of_mass(model, data);
 }

@@ -12,7 +12,7 @@ namespace detail {
 /// The joint frame: parent body frame moved by the joint's placement (the
 /// common cases, no rotation or no offset, skip their products).
 template <class S>
-void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) {
+void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) noexcept {
   if (j.p0_is_zero) {
     X_joint.p = X_parent.p;
   } else {
@@ -27,14 +27,14 @@ void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) {
 }
 
 /// The first joint's frame: its placement in the base frame.
-template <class S> void place_first(const JointModel<S>& j, Pose<S>& X_joint) {
+template <class S> void place_first(const JointModel<S>& j, Pose<S>& X_joint) noexcept {
   X_joint.p = j.p0;
   X_joint.R = j.R0;
 }
 
 template <class Joint, bool First, class S, class Chain>
 void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<Chain, S>& d,
-             std::size_t i) {
+             std::size_t i) noexcept {
   using std::cos; using std::sin;
   Pose<S>& X = d.X_BaseBody[i];
   const auto place = [&] {
@@ -85,7 +85,7 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<C
 template <class Chain_, class Scalar_, class Derived>
 const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
                                         Data<Chain_, Scalar_>& data,
-                                        const Eigen::MatrixBase<Derived>& q) {
+                                        const Eigen::MatrixBase<Derived>& q) noexcept {
   static_assert(Derived::SizeAtCompileTime == Chain_::dof, "q has the chain's DoF count");
   const Pose<Scalar_> X_identity{};
   detail::static_for<Chain_::n_joints>([&](auto I) {

@@ -34,7 +34,7 @@ template <class Scalar_> struct PoseTask {
   Scalar_ weight_rotation = Scalar_(0.1);  ///< m/rad: 1 rad counts like 10 cm; assumed, leg-sized
 
   template <class M, class D, class E, class J>
-  TaskError<Scalar_> evaluate(const M&, D& data, E& e, J& Jt) const {
+  TaskError<Scalar_> evaluate(const M&, D& data, E& e, J& Jt) const noexcept {
     const Pose<Scalar_>& X = data.X_BaseTip();
     Mat<Scalar_, 6, M::dof> J6;
     tip_jacobian(data, J6);
@@ -55,7 +55,7 @@ template <class Scalar_> struct PositionTask {
   Scalar_ weight = Scalar_(1);
 
   template <class M, class D, class E, class J>
-  TaskError<Scalar_> evaluate(const M&, D& data, E& e, J& Jt) const {
+  TaskError<Scalar_> evaluate(const M&, D& data, E& e, J& Jt) const noexcept {
     Mat<Scalar_, 6, M::dof> J6;
     tip_jacobian(data, J6);
     const Vec3<Scalar_> e_p = p_target - data.X_BaseTip().p;
@@ -72,7 +72,7 @@ template <class Scalar_> struct ComTask {
   Scalar_ weight = Scalar_(1);
 
   template <class M, class D, class E, class J>
-  TaskError<Scalar_> evaluate(const M& model, D& data, E& e, J& Jt) const {
+  TaskError<Scalar_> evaluate(const M& model, D& data, E& e, J& Jt) const noexcept {
     center_of_mass(model, data);
     com_jacobian(model, data, Jt);
     const Vec3<Scalar_> e_p = p_target - data.p_com;

@@ -13,7 +13,7 @@ namespace legkit {
 /// the last forward_kinematics() call; columns of joints beyond `body` are 0.
 template <class Chain_, class Scalar_, class Derived>
 void point_jacobian(const Data<Chain_, Scalar_>& data, std::size_t body,
-                    const Vec3<Scalar_>& p_point, Eigen::MatrixBase<Derived>& J) {
+                    const Vec3<Scalar_>& p_point, Eigen::MatrixBase<Derived>& J) noexcept {
   static_assert(Derived::RowsAtCompileTime == 6 && Derived::ColsAtCompileTime == Chain_::dof,
                 "J is 6 x dof");
   detail::static_for<Chain_::n_joints>([&](auto I) {
@@ -42,7 +42,7 @@ void point_jacobian(const Data<Chain_, Scalar_>& data, std::size_t body,
 /// Jacobian of the tip frame's origin (see point_jacobian) from the frames of
 /// the last forward_kinematics() call.
 template <class Chain_, class Scalar_, class Derived>
-void tip_jacobian(const Data<Chain_, Scalar_>& data, Eigen::MatrixBase<Derived>& J) {
+void tip_jacobian(const Data<Chain_, Scalar_>& data, Eigen::MatrixBase<Derived>& J) noexcept {
   point_jacobian(data, Chain_::n_joints - 1, data.X_BaseTip().p, J);
 }
 
@@ -50,7 +50,7 @@ void tip_jacobian(const Data<Chain_, Scalar_>& data, Eigen::MatrixBase<Derived>&
 template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
 const Pose<Scalar_>& jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                               const Eigen::MatrixBase<DerivedQ>& q,
-                              Eigen::MatrixBase<DerivedJ>& J) {
+                              Eigen::MatrixBase<DerivedJ>& J) noexcept {
   const Pose<Scalar_>& X = forward_kinematics(model, data, q);
   tip_jacobian(data, J);
   return X;

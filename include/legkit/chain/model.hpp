@@ -97,7 +97,7 @@ template <class Chain_, class Scalar_> class Model {
   Configuration q_upper = Configuration::Zero();
 
   /// q clamped into the joint limits (NaN entries become the limit midpoint).
-  Configuration clamp(const Configuration& q) const {
+  Configuration clamp(const Configuration& q) const noexcept {
     Configuration out;
     for (int k = 0; k < dof; ++k)
       out(k) = detail::is_finite(q(k)) ? detail::clamp(q(k), q_lower(k), q_upper(k))
@@ -105,7 +105,7 @@ template <class Chain_, class Scalar_> class Model {
     return out;
   }
 
-  bool within_limits(const Configuration& q, const Scalar_& slack = Scalar_(0)) const {
+  bool within_limits(const Configuration& q, const Scalar_& slack = Scalar_(0)) const noexcept {
     for (int k = 0; k < dof; ++k)
       if (!(q(k) >= q_lower(k) - slack && q(k) <= q_upper(k) + slack)) return false;
     return true;

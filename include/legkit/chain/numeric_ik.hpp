@@ -7,7 +7,6 @@
 
 #include "legkit/chain/ik_tasks.hpp"
 
-
 namespace legkit {
 
 enum class IkStatus {
@@ -30,7 +29,7 @@ constexpr const char* to_string(IkStatus s) noexcept {
 template <class Scalar_> struct IkOptions {
   /// Steps tried per descent (each one FK plus the tasks), accepted or not.
   /// Worst case of a call: (1 + restarts)·(max_iterations + 1) evaluations
-  /// (a 7-DoF leg here: about 3 µs each). Assumed; warm seeds need 3-10.
+  /// (a 7-DoF leg here: about 0.3 µs each). Assumed; warm seeds need 3-10.
   int max_iterations = 100;
   Scalar_ tolerance_position = Scalar_(1e-6);  ///< m
   Scalar_ tolerance_rotation = Scalar_(1e-6);  ///< rad
@@ -92,7 +91,7 @@ template <class S> struct StackError {
 
 template <class M, class D, class E, class J, class... Tasks>
 StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& Jac,
-                                              const Tasks&... tasks) {
+                                              const Tasks&... tasks) noexcept {
   using S = typename M::Scalar;
   StackError<S> out;
   int row = 0;
@@ -121,7 +120,7 @@ template <class Chain_, class Scalar_, class... Tasks>
 IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model,
                                              Data<Chain_, Scalar_>& data,
                                              const Vec<Scalar_, Chain_::dof>& q_seed,
-                                             const IkOptions<Scalar_>& options, const Tasks&... tasks) {
+                                             const IkOptions<Scalar_>& options, const Tasks&... tasks) noexcept {
   using S = Scalar_;
   constexpr int N = Chain_::dof;
   constexpr int R = (Tasks::rows + ... + 0);
@@ -225,7 +224,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
 }
 
 /// The k-th spread seed: a golden-ratio sequence per joint inside the limits.
-template <class Chain_, class S> Vec<S, Chain_::dof> spread_seed(const Model<Chain_, S>& model, int k) {
+template <class Chain_, class S> Vec<S, Chain_::dof> spread_seed(const Model<Chain_, S>& model, int k) noexcept {
   Vec<S, Chain_::dof> q;
   for (int j = 0; j < Chain_::dof; ++j) {
     const double a = 0.6180339887498949 * (k + 1) + 0.7548776662466927 * (j + 1) * (k + 1);
@@ -245,7 +244,7 @@ template <class Chain_, class Scalar_, class DerivedQ, class... Tasks>
 IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
                                         Data<Chain_, Scalar_>& data,
                                         const Eigen::MatrixBase<DerivedQ>& q_seed,
-                                        const IkOptions<Scalar_>& options, const Tasks&... tasks) {
+                                        const IkOptions<Scalar_>& options, const Tasks&... tasks) noexcept {
   const Vec<Scalar_, Chain_::dof> seed = q_seed;
   IkResult<Scalar_, Chain_::dof> best = detail::solve_ik_once(model, data, seed, options, tasks...);
   int iterations = best.iterations;
