@@ -33,6 +33,28 @@ template struct legkit::ChainGeometry<legkit::fumanoid::LegChain, float>;
 template struct legkit::JointGeometry<double>;
 template struct legkit::fumanoid::RobotGeometry<float>;
 template struct legkit::fumanoid::RobotGeometry<double>;
+template struct legkit::fumanoid::LegDimensions<float>;
+template struct legkit::fumanoid::LegMasses<float>;
+template struct legkit::fumanoid::LegLimits<float>;
+template struct legkit::fumanoid::UpperBody<float>;
+template struct legkit::JointGeometry<float>;
+template struct legkit::ChainGeometry<legkit::fumanoid::LegChain, double>;
+template struct legkit::Origin<float>;
+template struct legkit::Origin<double>;
+template struct legkit::DhRow<float>;
+template struct legkit::DhRow<double>;
+template struct legkit::Limits<float>;
+template struct legkit::Limits<double>;
+template struct legkit::Inertial<float>;
+template struct legkit::Inertial<double>;
+template struct legkit::TaskError<float>;
+template struct legkit::TaskError<double>;
+template struct legkit::detail::JointModel<float>;
+template struct legkit::detail::JointModel<double>;
+template struct legkit::Revolute<legkit::Axis::X, -1>;
+template struct legkit::Prismatic<legkit::Axis::Z, 1>;
+template struct legkit::Parallelogram<legkit::Axis::Y, -1>;
+template struct legkit::Chain<legkit::Revolute<legkit::Axis::Z>, legkit::Fixed>;
 
 using namespace legkit;
 

@@ -22,7 +22,8 @@ template <class Scalar_> struct DhRow {
   Scalar_ theta{}, d{}, r{}, alpha{};
 };
 
-/// Joint limits in rad (or m). Default: the full turn of a revolute joint.
+/// Joint limits in rad (or m for a prismatic joint: set them). Default: the
+/// full turn of a revolute joint.
 template <class Scalar_> struct Limits {
   Scalar_ lower = -pi_v<Scalar_>;
   Scalar_ upper = pi_v<Scalar_>;
