@@ -27,7 +27,14 @@ template <class Scalar_> struct DhRow {
 template <class Scalar_> struct Limits {
   Scalar_ lower = -pi_v<Scalar_>;
   Scalar_ upper = pi_v<Scalar_>;
+
+  /// The limits of the angle's negative: those of the mirrored leg's joint
+  /// when mirroring flips the joint's sense (roll and yaw in a y-mirror).
+  constexpr Limits negated() const noexcept { return Limits{-upper, -lower}; }
 };
+
+/// The two legs of a biped.
+enum class Side { left, right };
 
 /// A rigid body's mass (kg) and centre of mass (m) in its own frame.
 template <class Scalar_> struct Inertial {

@@ -19,9 +19,7 @@ template <class S> struct JointModel {
   bool p0_is_zero = true;            ///< skip the translation when the joint sits at its parent's origin
   Vec3<S> bar = Vec3<S>::Zero();     ///< parallelogram bar vector
   S dh_theta{}, dh_d{}, dh_r{}, dh_cos_alpha{1}, dh_sin_alpha{};
-  S lower{}, upper{};
   S mass{};
-  Vec3<S> com = Vec3<S>::Zero();
   Vec3<S> mass_com = Vec3<S>::Zero();  ///< mass·com, the body's first moment in its frame
   bool has_mass = false;               ///< skip massless bodies in the CoM pass
   bool com_at_origin = true;           ///< skip the rotation of a CoM at the frame origin
@@ -62,11 +60,8 @@ template <class Chain_, class Scalar_> class Model {
       j.dh_r = S(jg.dh.r);
       j.dh_cos_alpha = cos(S(jg.dh.alpha));
       j.dh_sin_alpha = sin(S(jg.dh.alpha));
-      j.lower = S(jg.limits.lower);
-      j.upper = S(jg.limits.upper);
       j.mass = S(jg.body.mass);
-      j.com = Vec3<Scalar_>(S(jg.body.com[0]), S(jg.body.com[1]), S(jg.body.com[2]));
-      j.mass_com = j.mass * j.com;
+      j.mass_com = j.mass * Vec3<Scalar_>(S(jg.body.com[0]), S(jg.body.com[1]), S(jg.body.com[2]));
       j.has_mass = jg.body.mass != G(0);
       j.com_at_origin = jg.body.com[0] == G(0) && jg.body.com[1] == G(0) && jg.body.com[2] == G(0);
       // Only a parallelogram has bars that turn on their own.
@@ -76,8 +71,8 @@ template <class Chain_, class Scalar_> class Model {
       total_mass += j.mass + j.bar_mass;
       const int k = Chain_::dof_index[i];
       if (k >= 0) {
-        q_lower(k) = j.lower;
-        q_upper(k) = j.upper;
+        q_lower(k) = S(jg.limits.lower);
+        q_upper(k) = S(jg.limits.upper);
       }
     }
     // The mass each joint carries (its own bars included) depends on no q.

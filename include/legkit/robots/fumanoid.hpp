@@ -30,7 +30,7 @@ using LegChain = Chain<Revolute<Axis::Z>, Revolute<Axis::X>, Revolute<Axis::Y>,
                        Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
 static_assert(LegChain::dof == LEG_DOF);
 
-enum class Side { left, right };
+using legkit::Side;  // one Side for every robot
 
 /// Lengths in m. All assumed (not in the thesis), sized for a 60 cm robot.
 template <class Scalar_> struct LegDimensions {
@@ -77,9 +77,9 @@ template <class Scalar_> constexpr Inertial<Scalar_> mirrored(Inertial<Scalar_> 
   if (side == Side::right) b.com[1] = -b.com[1];
   return b;
 }
-/// Roll limits swap and change sign in the mirror image (roll is about x).
+/// Roll and yaw limits change sign in the mirror image.
 template <class Scalar_> constexpr Limits<Scalar_> mirrored(Limits<Scalar_> l, Side side) {
-  return side == Side::right ? Limits<Scalar_>{-l.upper, -l.lower} : l;
+  return side == Side::right ? l.negated() : l;
 }
 }  // namespace detail
 

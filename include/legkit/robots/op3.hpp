@@ -15,7 +15,7 @@
 
 namespace legkit::op3 {
 
-enum class Side { left, right };
+using legkit::Side;  // one Side for every robot
 
 /// Index of each leg joint in a leg's q (the model's l_/r_ joint names).
 enum LegJoint : int { HIP_YAW = 0, HIP_ROLL, HIP_PITCH, KNEE, ANK_PITCH, ANK_ROLL, LEG_DOF };
@@ -57,7 +57,7 @@ template <class Scalar_> struct LegLimits {
 
   /// The limits of one side: the right leg's pitch axes are reversed.
   constexpr std::array<Limits<Scalar_>, 6> of(Side side) const {
-    const auto flip = [&](Limits<Scalar_> l) { return side == Side::right ? Limits<Scalar_>{-l.upper, -l.lower} : l; };
+    const auto flip = [&](Limits<Scalar_> l) { return side == Side::right ? l.negated() : l; };
     return {hip_yaw, hip_roll, flip(hip_pitch), flip(knee), flip(ank_pitch), ank_roll};
   }
 };
