@@ -21,13 +21,14 @@ template struct legkit::LegIkResult<double, 7>;
 namespace {
 
 using legkit::testing::rot_err;
+using legkit::testing::RoundTripTol;
 
 template <class S> struct Tol;
 template <> struct Tol<double> {
-  static constexpr double pos = 1e-9, rot = 1e-9, q = 1e-7;
+  static constexpr double q = 1e-7;  // angles; positions: RoundTripTol
 };
 template <> struct Tol<float> {
-  static constexpr float pos = 1e-4f, rot = 1e-4f, q = 1e-4f;
+  static constexpr float q = 1e-4f;
 };
 
 template <class S> bool finite(const Vec<S, LEG_DOF>& q) { return legkit::detail::all_finite(q); }
@@ -62,8 +63,7 @@ TEST_CASE_TEMPLATE("FUmanoid IK: FK(IK(x)) = x and IK(FK(q)) = q on 10^5 reachab
     const Model<LegChain, S> model(leg_geometry<S>(side));
     Data<LegChain, S> data;
     std::mt19937 rng(side == Side::left ? 5 : 6);
-    int failures = 0;
-    double worst_pos = 0, worst_rot = 0, worst_q = 0;
+    legkit::testing::RoundTrip rt;
     const int n = 50000;  // per side: 10^5 in all
     for (int i = 0; i < n; ++i) {
       const S hp = i % 4 == 0 ? std::uniform_real_distribution<S>(S(-0.4), S(0.4))(rng) : S(0);
@@ -73,22 +73,14 @@ TEST_CASE_TEMPLATE("FUmanoid IK: FK(IK(x)) = x and IK(FK(q)) = q on 10^5 reachab
       o.hip_pitch = hp;
       const auto r = ik.solve_torso(X.p, q(HIP_YAW), o);
       if (!r.ok()) {
-        ++failures;
+        ++rt.failures;
         continue;
       }
-      const Pose<S> X_ik = forward_kinematics(model, data, r.q);
-      worst_pos = std::max(worst_pos, double((X_ik.p - X.p).norm()));
-      worst_rot = std::max(worst_rot, double(rot_err(X_ik.R, X.R)));
       // Joint angles are ill-conditioned at the straight leg only (δ → 0).
       const S delta = q(KNEE_BOTTOM) - q(KNEE_TOP);
-      if (delta > S(0.05) && delta < pi_v<S> - S(0.05))
-        worst_q = std::max(worst_q, double((r.q - q).template lpNorm<Eigen::Infinity>()));
+      rt.add(X, forward_kinematics(model, data, r.q), q, r.q, delta > S(0.05) && delta < pi_v<S> - S(0.05));
     }
-    CHECK(failures == 0);
-    CHECK(worst_pos <= Tol<S>::pos);
-    CHECK(worst_rot <= Tol<S>::rot);
-    CHECK(worst_q <= Tol<S>::q);
-    MESSAGE("worst position ", worst_pos, " m, rotation ", worst_rot, " rad, q ", worst_q, " rad");
+    rt.check<S>(Tol<S>::q);
   }
 }
 
@@ -104,7 +96,7 @@ TEST_CASE_TEMPLATE("FUmanoid IK: the knee-back branch round-trips too", S, float
     const Pose<S> X = forward_kinematics(model, data, q);
     const auto r = ik.solve_torso(X.p, q(HIP_YAW), o);
     REQUIRE(r.ok());
-    CHECK((forward_kinematics(model, data, r.q).p - X.p).norm() <= Tol<S>::pos);
+    CHECK((forward_kinematics(model, data, r.q).p - X.p).norm() <= RoundTripTol<S>::pos);
     CHECK(r.q(KNEE_BOTTOM) - r.q(KNEE_TOP) <= S(1e-6));
   }
 }
@@ -282,7 +274,7 @@ TEST_CASE_TEMPLATE("FUmanoid IK edge cases: straight leg, highest sole, reach bo
       const auto r = ik.solve(p, S(0));
       REQUIRE(r.ok());
       CHECK(finite(r.q));
-      CHECK(sole_error(r, p) <= Tol<S>::pos);
+      CHECK(sole_error(r, p) <= RoundTripTol<S>::pos);
       CHECK(std::abs(r.q(KNEE_TOP) - tilt) <= Tol<S>::q);
     }
   }
@@ -294,8 +286,8 @@ TEST_CASE_TEMPLATE("FUmanoid IK edge cases: straight leg, highest sole, reach bo
       const auto n = ik.solve(p, S(0), nearest);
       CHECK(finite(r.q));
       CHECK(finite(n.q));
-      if (r.ok()) CHECK(sole_error(r, p) <= Tol<S>::pos);
-      CHECK(sole_error(n, p) <= std::max(S(0), len - max_len) + Tol<S>::pos);
+      if (r.ok()) CHECK(sole_error(r, p) <= RoundTripTol<S>::pos);
+      CHECK(sole_error(n, p) <= std::max(S(0), len - max_len) + RoundTripTol<S>::pos);
       if (std::is_same_v<S, double>) CHECK(r.ok() == (len <= max_len));
     }
   }
@@ -310,7 +302,7 @@ TEST_CASE_TEMPLATE("FUmanoid IK edge cases: straight leg, highest sole, reach bo
     const Vec3<S> p_above(S(0), S(0), -d.knee - a - S(1e-3));
     const auto r2 = ik.solve(p_above, S(0));
     REQUIRE(r2.ok());
-    CHECK(sole_error(r2, p_above) <= Tol<S>::pos);
+    CHECK(sole_error(r2, p_above) <= RoundTripTol<S>::pos);
     CHECK(r2.q(KNEE_BOTTOM) - r2.q(KNEE_TOP) <= pi_v<S>);
   }
   SUBCASE("yaw at ±π") {
@@ -330,9 +322,9 @@ TEST_CASE_TEMPLATE("FUmanoid IK edge cases: straight leg, highest sole, reach bo
     REQUIRE(r2.ok());
     const Pose<S> X1 = forward_kinematics(model_wide, data, r1.q);
     const Pose<S> X2 = forward_kinematics(model_wide, data, r2.q);
-    CHECK((X1.p - X2.p).norm() <= Tol<S>::pos);
-    CHECK(rot_err(X1.R, X2.R) <= Tol<S>::rot);
-    CHECK((X1.p - ik_wide.p_TorsoHip() - p).norm() <= Tol<S>::pos);
+    CHECK((X1.p - X2.p).norm() <= RoundTripTol<S>::pos);
+    CHECK(rot_err(X1.R, X2.R) <= RoundTripTol<S>::rot);
+    CHECK((X1.p - ik_wide.p_TorsoHip() - p).norm() <= RoundTripTol<S>::pos);
   }
 }
 

@@ -22,13 +22,14 @@ template struct legkit::LegIkResult<double, 6>;
 namespace {
 
 using legkit::testing::rot_err;
+using legkit::testing::RoundTripTol;
 
 template <class S> struct Tol;
 template <> struct Tol<double> {
-  static constexpr double pos = 1e-9, rot = 1e-9, q = 1e-8;
+  static constexpr double q = 1e-8;  // angles; positions: RoundTripTol
 };
 template <> struct Tol<float> {
-  static constexpr float pos = 1e-4f, rot = 1e-4f, q = 1e-3f;
+  static constexpr float q = 1e-3f;
 };
 
 /// The leg of a robot nobody here built: signs as a mirrored right leg would have.
@@ -91,28 +92,21 @@ TEST_CASE_TEMPLATE("6-DoF IK: FK(IK(x)) = x and IK(FK(q)) = q on 10^5 reachable 
   Data<TeamChain, S> data;
   const Vec<S, 6> s = signs(g);
   std::mt19937 rng(21);
-  int failures = 0;
-  double worst_pos = 0, worst_rot = 0, worst_q = 0, worst_fk = 0;
+  legkit::testing::RoundTrip rt;
+  double worst_fk = 0;
   for (int i = 0; i < 100000; ++i) {
     const Vec<S, 6> q = random_q(rng, ik);
     const Pose<S> X = forward_kinematics(model, data, s.cwiseProduct(q));
     worst_fk = std::max(worst_fk, double((six_dof_leg_fk(g, q).p - X.p).norm()));
     const auto r = ik.solve(X);
     if (!r.ok()) {
-      ++failures;
+      ++rt.failures;
       continue;
     }
-    const Pose<S> X_ik = forward_kinematics(model, data, s.cwiseProduct(r.q));
-    worst_pos = std::max(worst_pos, double((X_ik.p - X.p).norm()));
-    worst_rot = std::max(worst_rot, rot_err(X_ik.R, X.R));
-    if (std::abs(q(LEG_KNEE)) > S(0.05)) worst_q = std::max(worst_q, double((r.q - q).template lpNorm<Eigen::Infinity>()));
+    rt.add(X, forward_kinematics(model, data, s.cwiseProduct(r.q)), q, r.q, std::abs(q(LEG_KNEE)) > S(0.05));
   }
-  CHECK(failures == 0);
-  CHECK(worst_fk <= Tol<S>::pos);  // six_dof_leg_fk is the chain's FK
-  CHECK(worst_pos <= Tol<S>::pos);
-  CHECK(worst_rot <= Tol<S>::rot);
-  CHECK(worst_q <= Tol<S>::q);
-  MESSAGE("worst position ", worst_pos, " m, rotation ", worst_rot, " rad, q ", worst_q, " rad");
+  CHECK(worst_fk <= RoundTripTol<S>::pos);  // six_dof_leg_fk is the chain's FK
+  rt.check<S>(Tol<S>::q);
 }
 
 TEST_CASE_TEMPLATE("6-DoF IK equals the numeric IK on 10^4 targets", S, float, double) {
@@ -228,7 +222,7 @@ TEST_CASE_TEMPLATE("6-DoF IK edge cases: straight leg, folded leg, reach boundar
       const Pose<S> X = six_dof_leg_fk(g, q);
       const auto r = ik.solve(X);
       REQUIRE(r.ok());
-      CHECK(pose_error(r.q, X) <= Tol<S>::pos);
+      CHECK(pose_error(r.q, X) <= RoundTripTol<S>::pos);
       CHECK(std::abs(r.q(LEG_KNEE)) <= S(100) * std::sqrt(std::numeric_limits<S>::epsilon()));  // sqrt-conditioned
     }
   }
@@ -238,8 +232,8 @@ TEST_CASE_TEMPLATE("6-DoF IK edge cases: straight leg, folded leg, reach boundar
       const auto r = ik.solve(X), n = ik.solve(X, LegIkMode::nearest);
       CHECK(legkit::detail::all_finite(r.q));
       CHECK(legkit::detail::all_finite(n.q));
-      if (r.ok()) CHECK(pose_error(r.q, X) <= Tol<S>::pos);
-      CHECK(pose_error(n.q, X) <= double(std::max(dl, S(0))) + Tol<S>::pos);
+      if (r.ok()) CHECK(pose_error(r.q, X) <= RoundTripTol<S>::pos);
+      CHECK(pose_error(n.q, X) <= double(std::max(dl, S(0))) + RoundTripTol<S>::pos);
       if (std::is_same_v<S, double>) CHECK(r.ok() == (dl <= S(0)));
     }
   }
@@ -250,7 +244,7 @@ TEST_CASE_TEMPLATE("6-DoF IK edge cases: straight leg, folded leg, reach boundar
     const Pose<S> X = six_dof_leg_fk(g, q);
     const auto r = ik.solve(X);
     REQUIRE(r.ok());
-    CHECK(pose_error(r.q, X) <= Tol<S>::pos);
+    CHECK(pose_error(r.q, X) <= RoundTripTol<S>::pos);
     const Vec3<S> to_hip = (hip - (X.p - X.R * a)).normalized();  // shorter: the knee must bend further
     const Pose<S> X_higher{X.R, X.p + S(0.01) * to_hip};
     const auto r2 = ik.solve(X_higher);
@@ -268,7 +262,7 @@ TEST_CASE_TEMPLATE("6-DoF IK edge cases: straight leg, folded leg, reach boundar
       const Pose<S> X = six_dof_leg_fk(g, q);
       const auto r = ik.solve(X);
       REQUIRE(r.ok());
-      CHECK(pose_error(r.q, X) <= Tol<S>::pos);
+      CHECK(pose_error(r.q, X) <= RoundTripTol<S>::pos);
       CHECK(std::abs(std::abs(r.q(LEG_HIP_YAW)) - pi_v<S>) <= Tol<S>::q);
     }
   }

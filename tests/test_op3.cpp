@@ -24,13 +24,14 @@ template struct legkit::op3::LegLimits<double>;
 namespace {
 
 using legkit::testing::rot_err;
+using legkit::testing::RoundTripTol;
 
 template <class S> struct Tol;
 template <> struct Tol<double> {
-  static constexpr double pos = 1e-9, rot = 1e-9, q = 1e-7;
+  static constexpr double q = 1e-7;  // angles; positions: RoundTripTol
 };
 template <> struct Tol<float> {
-  static constexpr float pos = 1e-4f, rot = 1e-4f, q = 2e-3f;
+  static constexpr float q = 2e-3f;
 };
 
 /// One MJCF body of a leg: pos in the parent body, joint axis, inertial pos, mass.
@@ -125,27 +126,18 @@ TEST_CASE_TEMPLATE("OP3 IK: FK(IK(x)) = x and IK(FK(q)) = q on 10^5 reachable ta
     op3::LegIk<S> ik(side);
     Data<op3::LegChain, S> data;
     std::mt19937 rng(side == op3::Side::left ? 43 : 44);
-    int failures = 0;
-    double worst_pos = 0, worst_rot = 0, worst_q = 0;
+    legkit::testing::RoundTrip rt;
     for (int i = 0; i < 50000; ++i) {
       const Vec<S, 6> q = random_q(rng, ik);
       const Pose<S> X = forward_kinematics(ik.model(), data, q);
       const auto r = ik.solve(X);
       if (!r.ok()) {
-        ++failures;
+        ++rt.failures;
         continue;
       }
-      const Pose<S> X_ik = forward_kinematics(ik.model(), data, r.q);
-      worst_pos = std::max(worst_pos, double((X_ik.p - X.p).norm()));
-      worst_rot = std::max(worst_rot, rot_err(X_ik.R, X.R));
-      if (std::abs(q(op3::KNEE)) > S(0.05))
-        worst_q = std::max(worst_q, double((r.q - q).template lpNorm<Eigen::Infinity>()));
+      rt.add(X, forward_kinematics(ik.model(), data, r.q), q, r.q, std::abs(q(op3::KNEE)) > S(0.05));
     }
-    CHECK(failures == 0);
-    CHECK(worst_pos <= Tol<S>::pos);
-    CHECK(worst_rot <= Tol<S>::rot);
-    CHECK(worst_q <= Tol<S>::q);
-    MESSAGE("worst position ", worst_pos, " m, rotation ", worst_rot, " rad, q ", worst_q, " rad");
+    rt.check<S>(Tol<S>::q);
   }
 }
 
@@ -240,14 +232,14 @@ TEST_CASE_TEMPLATE("OP3 IK edge cases: straight leg, yaw at ±π, limits", S, fl
         const auto r = ik.solve(X, mode);
         REQUIRE(r.ok());
         CHECK(ik.model().within_limits(r.q));
-        CHECK((forward_kinematics(ik.model(), data, r.q).p - X.p).norm() <= Tol<S>::pos);
+        CHECK((forward_kinematics(ik.model(), data, r.q).p - X.p).norm() <= RoundTripTol<S>::pos);
         CHECK(std::abs(r.q(op3::KNEE)) <= S(100) * std::sqrt(std::numeric_limits<S>::epsilon()));
       }
       const Pose<S> X_beyond{X.R, X.p + (X.p - Vec3<S>(0, S(-0.035), S(-0.0285))).normalized() * S(1e-7)};
       const auto r = ik.solve(X_beyond, LegIkMode::nearest);
       CHECK(legkit::detail::all_finite(r.q));
       if (std::is_same_v<S, double>) CHECK(r.status == LegIkStatus::too_far);
-      CHECK((forward_kinematics(ik.model(), data, r.q).p - X_beyond.p).norm() <= S(1e-7) + Tol<S>::pos);
+      CHECK((forward_kinematics(ik.model(), data, r.q).p - X_beyond.p).norm() <= S(1e-7) + RoundTripTol<S>::pos);
     }
   }
   SUBCASE("yaw at ±π: outside the hip yaw limit, reported as such") {
@@ -302,6 +294,6 @@ TEST_CASE_TEMPLATE("OP3 with the chain check on (Newton steps on the exact chain
     const Pose<S> Y = forward_kinematics(ik.model(), data, r.q);
     worst = std::max({worst, double((Y.p - X.p).norm()), rot_err(Y.R, X.R)});
   }
-  CHECK(worst <= Tol<S>::pos);
+  CHECK(worst <= RoundTripTol<S>::pos);
   MESSAGE("worst pose error without Newton steps: ", worst);
 }
