@@ -35,52 +35,29 @@ template <class Chain_, class S> std::vector<Vec<S, Chain_::dof>> configurations
   return qs;
 }
 
-template <class Chain_, class S> void BM_Fk(benchmark::State& state) {
-  const Model<Chain_, S> model(geometry_of<Chain_>());
-  Data<Chain_, S> data;
-  const auto qs = configurations(model);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(forward_kinematics(model, data, qs[i++ % kConfigs]).p.data());
-    benchmark::ClobberMemory();
-  }
-}
+enum Op { kFk, kJacobian, kCom, kComJacobian };
 
-template <class Chain_, class S> void BM_Jacobian(benchmark::State& state) {
-  const Model<Chain_, S> model(geometry_of<Chain_>());
+/// One chain operation on the 64 cycled configurations (FK included in all).
+template <Op op, class Chain_, class S>
+void run_operation(benchmark::State& state, const Model<Chain_, S>& model,
+                   const std::vector<Vec<S, Chain_::dof>>& qs) {
   Data<Chain_, S> data;
-  const auto qs = configurations(model);
   Mat<S, 6, Chain_::dof> J;
+  Mat<S, 3, Chain_::dof> J_com;
   std::size_t i = 0;
   for (auto _ : state) {
-    jacobian(model, data, qs[i++ % kConfigs], J);
-    benchmark::DoNotOptimize(J.data());
+    const auto& q = qs[i++ % qs.size()];
+    if constexpr (op == kFk) benchmark::DoNotOptimize(forward_kinematics(model, data, q).p.data());
+    if constexpr (op == kJacobian) jacobian(model, data, q, J), benchmark::DoNotOptimize(J.data());
+    if constexpr (op == kCom) benchmark::DoNotOptimize(center_of_mass(model, data, q).data());
+    if constexpr (op == kComJacobian) benchmark::DoNotOptimize(com_jacobian(model, data, q, J_com).data());
     benchmark::ClobberMemory();
   }
 }
 
-template <class Chain_, class S> void BM_Com(benchmark::State& state) {
+template <Op op, class Chain_, class S> void BM_Operation(benchmark::State& state) {
   const Model<Chain_, S> model(geometry_of<Chain_>());
-  Data<Chain_, S> data;
-  const auto qs = configurations(model);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(center_of_mass(model, data, qs[i++ % kConfigs]).data());
-    benchmark::ClobberMemory();
-  }
-}
-
-template <class Chain_, class S> void BM_ComJacobian(benchmark::State& state) {
-  const Model<Chain_, S> model(geometry_of<Chain_>());
-  Data<Chain_, S> data;
-  const auto qs = configurations(model);
-  Mat<S, 3, Chain_::dof> J;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(com_jacobian(model, data, qs[i++ % kConfigs], J).data());
-    benchmark::DoNotOptimize(J.data());
-    benchmark::ClobberMemory();
-  }
+  run_operation<op>(state, model, configurations(model));
 }
 
 /// Warm seed: the target is FK(q), the seed q moved by 0.05 rad per joint
@@ -197,61 +174,46 @@ template <class Chain_> void BM_KdlLmaIk(benchmark::State& state) {
 }
 
 // ---- scaling sweep: revolute chains of 6, 12, 24, 48 joints ----------------
-template <std::size_t N, int Op> void BM_Scaling(benchmark::State& state) {
-  using C = RevoluteChain<N>;
-  const Model<C, double> model(revolute_chain_geometry<N>());
-  Data<C, double> data;
-  std::mt19937 rng(N);
-  std::vector<Vec<double, C::dof>> qs;
-  for (int i = 0; i < kConfigs; ++i) qs.push_back(random_configuration(model, rng));
-  Mat<double, 6, C::dof> J;
-  Mat<double, 3, C::dof> Jc;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& q = qs[i++ % kConfigs];
-    if constexpr (Op == 0) benchmark::DoNotOptimize(forward_kinematics(model, data, q).p.data());
-    if constexpr (Op == 1) jacobian(model, data, q, J), benchmark::DoNotOptimize(J.data());
-    if constexpr (Op == 2) benchmark::DoNotOptimize(center_of_mass(model, data, q).data());
-    if constexpr (Op == 3) benchmark::DoNotOptimize(com_jacobian(model, data, q, Jc).data());
-    benchmark::ClobberMemory();
-  }
+template <std::size_t N, Op op> void BM_Scaling(benchmark::State& state) {
+  const Model<RevoluteChain<N>, double> model(revolute_chain_geometry<N>());
+  run_operation<op>(state, model, configurations(model));
 }
 
 }  // namespace
 
-BENCHMARK(BM_Fk<FumanoidLeg, double>)->Name("Chain/Fk/fumanoid/double");
-BENCHMARK(BM_Fk<FumanoidLeg, float>)->Name("Chain/Fk/fumanoid/float");
+BENCHMARK(BM_Operation<kFk, FumanoidLeg, double>)->Name("Chain/Fk/fumanoid/double");
+BENCHMARK(BM_Operation<kFk, FumanoidLeg, float>)->Name("Chain/Fk/fumanoid/float");
 BENCHMARK(BM_KdlFk<FumanoidLeg>)->Name("Chain/Fk/fumanoid/KDL");
-BENCHMARK(BM_Jacobian<FumanoidLeg, double>)->Name("Chain/Jacobian/fumanoid/double");
-BENCHMARK(BM_Jacobian<FumanoidLeg, float>)->Name("Chain/Jacobian/fumanoid/float");
+BENCHMARK(BM_Operation<kJacobian, FumanoidLeg, double>)->Name("Chain/Jacobian/fumanoid/double");
+BENCHMARK(BM_Operation<kJacobian, FumanoidLeg, float>)->Name("Chain/Jacobian/fumanoid/float");
 BENCHMARK(BM_KdlJacobian<FumanoidLeg>)->Name("Chain/Jacobian/fumanoid/KDL");
-BENCHMARK(BM_Com<FumanoidLeg, double>)->Name("Chain/Com/fumanoid/double");
-BENCHMARK(BM_Com<FumanoidLeg, float>)->Name("Chain/Com/fumanoid/float");
-BENCHMARK(BM_ComJacobian<FumanoidLeg, double>)->Name("Chain/ComJacobian/fumanoid/double");
-BENCHMARK(BM_ComJacobian<FumanoidLeg, float>)->Name("Chain/ComJacobian/fumanoid/float");
+BENCHMARK(BM_Operation<kCom, FumanoidLeg, double>)->Name("Chain/Com/fumanoid/double");
+BENCHMARK(BM_Operation<kCom, FumanoidLeg, float>)->Name("Chain/Com/fumanoid/float");
+BENCHMARK(BM_Operation<kComJacobian, FumanoidLeg, double>)->Name("Chain/ComJacobian/fumanoid/double");
+BENCHMARK(BM_Operation<kComJacobian, FumanoidLeg, float>)->Name("Chain/ComJacobian/fumanoid/float");
 BENCHMARK(BM_NumericIk<FumanoidLeg, double>)->Name("Chain/NumericIk/fumanoid/double");
 BENCHMARK(BM_NumericIk<FumanoidLeg, float>)->Name("Chain/NumericIk/fumanoid/float");
 BENCHMARK(BM_KdlLmaIk<FumanoidLeg>)->Name("Chain/NumericIk/fumanoid/KDL_LMA");
 BENCHMARK(BM_NumericIkUnreachable)->Name("Chain/NumericIk/fumanoid/unreachable/double");
-BENCHMARK(BM_Fk<SixDofLeg, double>)->Name("Chain/Fk/sixdof/double");
+BENCHMARK(BM_Operation<kFk, SixDofLeg, double>)->Name("Chain/Fk/sixdof/double");
 BENCHMARK(BM_KdlFk<SixDofLeg>)->Name("Chain/Fk/sixdof/KDL");
-BENCHMARK(BM_Jacobian<SixDofLeg, double>)->Name("Chain/Jacobian/sixdof/double");
+BENCHMARK(BM_Operation<kJacobian, SixDofLeg, double>)->Name("Chain/Jacobian/sixdof/double");
 BENCHMARK(BM_KdlJacobian<SixDofLeg>)->Name("Chain/Jacobian/sixdof/KDL");
 BENCHMARK(BM_NumericIk<SixDofLeg, double>)->Name("Chain/NumericIk/sixdof/double");
 BENCHMARK(BM_KdlLmaIk<SixDofLeg>)->Name("Chain/NumericIk/sixdof/KDL_LMA");
-BENCHMARK(BM_Scaling<6, 0>)->Name("Chain/Scaling/Fk/6");
-BENCHMARK(BM_Scaling<12, 0>)->Name("Chain/Scaling/Fk/12");
-BENCHMARK(BM_Scaling<24, 0>)->Name("Chain/Scaling/Fk/24");
-BENCHMARK(BM_Scaling<48, 0>)->Name("Chain/Scaling/Fk/48");
-BENCHMARK(BM_Scaling<6, 1>)->Name("Chain/Scaling/Jacobian/6");
-BENCHMARK(BM_Scaling<12, 1>)->Name("Chain/Scaling/Jacobian/12");
-BENCHMARK(BM_Scaling<24, 1>)->Name("Chain/Scaling/Jacobian/24");
-BENCHMARK(BM_Scaling<48, 1>)->Name("Chain/Scaling/Jacobian/48");
-BENCHMARK(BM_Scaling<6, 2>)->Name("Chain/Scaling/Com/6");
-BENCHMARK(BM_Scaling<12, 2>)->Name("Chain/Scaling/Com/12");
-BENCHMARK(BM_Scaling<24, 2>)->Name("Chain/Scaling/Com/24");
-BENCHMARK(BM_Scaling<48, 2>)->Name("Chain/Scaling/Com/48");
-BENCHMARK(BM_Scaling<6, 3>)->Name("Chain/Scaling/ComJacobian/6");
-BENCHMARK(BM_Scaling<12, 3>)->Name("Chain/Scaling/ComJacobian/12");
-BENCHMARK(BM_Scaling<24, 3>)->Name("Chain/Scaling/ComJacobian/24");
-BENCHMARK(BM_Scaling<48, 3>)->Name("Chain/Scaling/ComJacobian/48");
+BENCHMARK(BM_Scaling<6, kFk>)->Name("Chain/Scaling/Fk/6");
+BENCHMARK(BM_Scaling<12, kFk>)->Name("Chain/Scaling/Fk/12");
+BENCHMARK(BM_Scaling<24, kFk>)->Name("Chain/Scaling/Fk/24");
+BENCHMARK(BM_Scaling<48, kFk>)->Name("Chain/Scaling/Fk/48");
+BENCHMARK(BM_Scaling<6, kJacobian>)->Name("Chain/Scaling/Jacobian/6");
+BENCHMARK(BM_Scaling<12, kJacobian>)->Name("Chain/Scaling/Jacobian/12");
+BENCHMARK(BM_Scaling<24, kJacobian>)->Name("Chain/Scaling/Jacobian/24");
+BENCHMARK(BM_Scaling<48, kJacobian>)->Name("Chain/Scaling/Jacobian/48");
+BENCHMARK(BM_Scaling<6, kCom>)->Name("Chain/Scaling/Com/6");
+BENCHMARK(BM_Scaling<12, kCom>)->Name("Chain/Scaling/Com/12");
+BENCHMARK(BM_Scaling<24, kCom>)->Name("Chain/Scaling/Com/24");
+BENCHMARK(BM_Scaling<48, kCom>)->Name("Chain/Scaling/Com/48");
+BENCHMARK(BM_Scaling<6, kComJacobian>)->Name("Chain/Scaling/ComJacobian/6");
+BENCHMARK(BM_Scaling<12, kComJacobian>)->Name("Chain/Scaling/ComJacobian/12");
+BENCHMARK(BM_Scaling<24, kComJacobian>)->Name("Chain/Scaling/ComJacobian/24");
+BENCHMARK(BM_Scaling<48, kComJacobian>)->Name("Chain/Scaling/ComJacobian/48");

@@ -14,37 +14,41 @@ template <class S> Vec3<S> omega_from(const Mat3<S>& dR, const Mat3<S>& R) {
   return Vec3<S>(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) / S(2);
 }
 
+/// Central differences of f(q) column by column, step h: column k is
+/// column(f(q + h e_k), f(q − h e_k)), each f value a structure of the caller's.
+template <int Rows, int N, class S, class F, class Column>
+Mat<S, Rows, N> central_differences(const Vec<S, N>& q, S h, F f, Column column) {
+  Mat<S, Rows, N> J;
+  for (int k = 0; k < N; ++k) {
+    Vec<S, N> qp = q, qm = q;
+    qp(k) += h;
+    qm(k) -= h;
+    J.col(k) = column(f(qp), f(qm)) / (S(2) * h);
+  }
+  return J;
+}
+
 /// Central differences of the tip pose: 6×N, rows [linear; angular].
 template <class Chain_, class S>
 Mat<S, 6, Chain_::dof> fd_tip_jacobian(const Model<Chain_, S>& model, const Vec<S, Chain_::dof>& q, S h) {
   Data<Chain_, S> d;
   const Mat3<S> R = forward_kinematics(model, d, q).R;
-  Mat<S, 6, Chain_::dof> J;
-  for (int k = 0; k < Chain_::dof; ++k) {
-    Vec<S, Chain_::dof> qp = q, qm = q;
-    qp(k) += h;
-    qm(k) -= h;
-    const Pose<S> Xp = forward_kinematics(model, d, qp);
-    const Pose<S> Xm = forward_kinematics(model, d, qm);
-    J.col(k).template head<3>() = (Xp.p - Xm.p) / (S(2) * h);
-    J.col(k).template tail<3>() = omega_from<S>((Xp.R - Xm.R) / (S(2) * h), R);
-  }
-  return J;
+  return central_differences<6>(
+      q, h, [&](const Vec<S, Chain_::dof>& x) { return forward_kinematics(model, d, x); },
+      [&](const Pose<S>& Xp, const Pose<S>& Xm) {
+        Vec<S, 6> c;
+        c.template head<3>() = Xp.p - Xm.p;
+        c.template tail<3>() = omega_from<S>(Xp.R - Xm.R, R);
+        return c;
+      });
 }
 
 template <class Chain_, class S>
 Mat<S, 3, Chain_::dof> fd_com_jacobian(const Model<Chain_, S>& model, const Vec<S, Chain_::dof>& q, S h) {
   Data<Chain_, S> d;
-  Mat<S, 3, Chain_::dof> J;
-  for (int k = 0; k < Chain_::dof; ++k) {
-    Vec<S, Chain_::dof> qp = q, qm = q;
-    qp(k) += h;
-    qm(k) -= h;
-    const Vec3<S> cp = center_of_mass(model, d, qp);
-    const Vec3<S> cm = center_of_mass(model, d, qm);
-    J.col(k) = (cp - cm) / (S(2) * h);
-  }
-  return J;
+  return central_differences<3>(
+      q, h, [&](const Vec<S, Chain_::dof>& x) { return center_of_mass(model, d, x); },
+      [](const Vec3<S>& cp, const Vec3<S>& cm) { return Vec3<S>(cp - cm); });
 }
 
 template <int N> using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
