@@ -9,23 +9,22 @@ namespace legkit {
 
 enum class JointKind { revolute, prismatic, fixed, dh_revolute, dh_prismatic, parallelogram };
 
-/// Rotation by Sign·q about axis A of the joint frame (placed by origin).
-template <Axis A, int Sign = 1> struct Revolute {
+namespace detail {
+/// What the one-axis kinds share: the kind, the axis, its sign, one DoF.
+template <JointKind K, Axis A, int Sign> struct AxisJoint {
   static_assert(Sign == 1 || Sign == -1, "Sign is +1 or -1");
-  static constexpr JointKind kind = JointKind::revolute;
+  static constexpr JointKind kind = K;
   static constexpr Axis axis = A;
   static constexpr int sign = Sign;
   static constexpr int dof = 1;
 };
+}  // namespace detail
+
+/// Rotation by Sign·q about axis A of the joint frame (placed by origin).
+template <Axis A, int Sign = 1> struct Revolute : detail::AxisJoint<JointKind::revolute, A, Sign> {};
 
 /// Translation by Sign·q along axis A of the joint frame (placed by origin).
-template <Axis A, int Sign = 1> struct Prismatic {
-  static_assert(Sign == 1 || Sign == -1, "Sign is +1 or -1");
-  static constexpr JointKind kind = JointKind::prismatic;
-  static constexpr Axis axis = A;
-  static constexpr int sign = Sign;
-  static constexpr int dof = 1;
-};
+template <Axis A, int Sign = 1> struct Prismatic : detail::AxisJoint<JointKind::prismatic, A, Sign> {};
 
 /// A rigid offset (origin only), e.g. the FUmanoid knee piece or the sole.
 struct Fixed {
@@ -49,12 +48,6 @@ struct DhPrismatic {
 /// bars by Sign·q about axis A; the distal frame sits at the end of the bar
 /// vector and keeps the joint frame's orientation (in FK: two parallel revolute
 /// axes, the second at −q). The bars may carry mass (JointGeometry::bar_body).
-template <Axis A, int Sign = 1> struct Parallelogram {
-  static_assert(Sign == 1 || Sign == -1, "Sign is +1 or -1");
-  static constexpr JointKind kind = JointKind::parallelogram;
-  static constexpr Axis axis = A;
-  static constexpr int sign = Sign;
-  static constexpr int dof = 1;
-};
+template <Axis A, int Sign = 1> struct Parallelogram : detail::AxisJoint<JointKind::parallelogram, A, Sign> {};
 
 }  // namespace legkit
