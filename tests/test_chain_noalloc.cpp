@@ -1,24 +1,6 @@
 // Real time: FK, Jacobians, CoM, CoM Jacobian, numeric IK and the humanoid tree do not touch the
-// heap. Two independent witnesses: a counting global operator new, and
-// Eigen's EIGEN_RUNTIME_NO_MALLOC check (routed to a counter here, since
-// eigen_assert is compiled out in release builds).
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-// The replacement pair below is malloc/free based on purpose.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_eigen_mallocs{0};
-}  // namespace
-
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) \
-  do {                  \
-    if (!(x)) ++g_eigen_mallocs; \
-  } while (false)
+// heap (both witnesses of support/alloc_counter.hpp).
+#include "support/alloc_counter.hpp"
 
 #include "support/chains.hpp"
 
@@ -29,14 +11,6 @@ std::atomic<long> g_eigen_mallocs{0};
 #include "legkit/robots/unitree_g1.hpp"
 
 #include <doctest/doctest.h>
-
-void* operator new(std::size_t n) {
-  ++g_new_calls;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace legkit;
 using namespace legkit::testing;
@@ -57,49 +31,32 @@ TEST_CASE_TEMPLATE("No heap allocation in FK, Jacobians, CoM, CoM Jacobian, nume
   IkOptions<S> options;
   S sink(0);
 
-  const long new_before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (const auto& q : qs) {
-    sink += forward_kinematics(model, data, q).p.sum();
-    jacobian(model, data, q, J);
-    sink += J.sum();
-    sink += com_jacobian(model, data, q, Jc).sum();
-    pose.X_target = data.X_BaseTip();
-    com.p_target = data.p_com;
-    const auto r = solve_ik(model, data, q0, options, pose);
-    const auto r2 = solve_ik(model, data, q0, options, pose, com);
-    sink += r.q.sum() + r2.q.sum();
-    sink += center_of_mass(robot, bdata, q, q0).sum();
-    com_jacobian(robot, bdata, Jl, Jr);
-    sink += Jl.sum() + Jr.sum();
-  }
-  Eigen::internal::set_is_malloc_allowed(true);
-  const long new_calls = g_new_calls.load() - new_before;
-  INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
-  CHECK(new_calls == 0);
-  CHECK(g_eigen_mallocs.load() == 0);
+  const auto seen = count_allocations([&] {
+    for (const auto& q : qs) {
+      sink += forward_kinematics(model, data, q).p.sum();
+      jacobian(model, data, q, J);
+      sink += J.sum();
+      sink += com_jacobian(model, data, q, Jc).sum();
+      pose.X_target = data.X_BaseTip();
+      com.p_target = data.p_com;
+      const auto r = solve_ik(model, data, q0, options, pose);
+      const auto r2 = solve_ik(model, data, q0, options, pose, com);
+      sink += r.q.sum() + r2.q.sum();
+      sink += center_of_mass(robot, bdata, q, q0).sum();
+      com_jacobian(robot, bdata, Jl, Jr);
+      sink += Jl.sum() + Jr.sum();
+    }
+  });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
   CHECK(std::isfinite(static_cast<double>(sink)));
-}
-
-TEST_CASE("The witnesses work: a dynamic Eigen matrix and a std::vector are counted") {
-  const long eigen_before = g_eigen_mallocs.load();
-  const long new_before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  Eigen::MatrixXd m(8, 8);
-  Eigen::internal::set_is_malloc_allowed(true);
-  m.setZero();
-  std::vector<int> v(10);
-  CHECK(g_eigen_mallocs.load() > eigen_before);
-  CHECK(g_new_calls.load() > new_before);
-  g_eigen_mallocs = eigen_before;
-  CHECK(v.size() + static_cast<std::size_t>(m.size()) == 74);
 }
 
 // The humanoid tree (chain/humanoid.hpp) on the three robots, the G1 with its waist.
 namespace {
 
-/// Every per-frame humanoid call on 16 configurations; returns the operator new calls.
-template <class C, class S> long allocations(const Humanoid<C, S>& robot, S& sink) {
+/// Every per-frame humanoid call on 16 configurations.
+template <class C, class S> Allocations allocations(const Humanoid<C, S>& robot, S& sink) {
   using H = Humanoid<C, S>;
   HumanoidData<C, S> data;
   std::mt19937 rng(3);
@@ -108,20 +65,18 @@ template <class C, class S> long allocations(const Humanoid<C, S>& robot, S& sin
     for (int k = 0; k < H::dof; ++k)
       q(k) = S(std::uniform_real_distribution<double>(double(robot.q_lower(k)), double(robot.q_upper(k)))(rng));
   Mat<S, 3, H::dof> J;
-  const long before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (const auto& q : qs) {
-    forward_kinematics(robot, data, q);
-    sink += center_of_mass(robot, data).sum();
-    com_jacobian(robot, data, J);
-    sink += J.sum();
-    sink += com_jacobian(robot, data, q, J).sum();
-    sink += X_TorsoSole(data, Side::left).p.sum() + X_PelvisSole(data, Side::right).p.sum();
-    sink += leg_target_in_pelvis(data, X_TorsoSole(data, Side::right)).p.sum() + p_TorsoCom(data).sum();
-    sink += robot.clamp(q).sum();
-  }
-  Eigen::internal::set_is_malloc_allowed(true);
-  return g_new_calls.load() - before;
+  return count_allocations([&] {
+    for (const auto& q : qs) {
+      forward_kinematics(robot, data, q);
+      sink += center_of_mass(robot, data).sum();
+      com_jacobian(robot, data, J);
+      sink += J.sum();
+      sink += com_jacobian(robot, data, q, J).sum();
+      sink += X_TorsoSole(data, Side::left).p.sum() + X_PelvisSole(data, Side::right).p.sum();
+      sink += leg_target_in_pelvis(data, X_TorsoSole(data, Side::right)).p.sum() + p_TorsoCom(data).sum();
+      sink += robot.clamp(q).sum();
+    }
+  });
 }
 
 }  // namespace
@@ -131,10 +86,8 @@ TEST_CASE_TEMPLATE("No heap allocation in the humanoid FK, CoM, CoM Jacobian and
   const auto op3 = op3::make_humanoid<S>();
   const auto g1 = unitree_g1::make_humanoid<S>();
   S sink(0);
-  const long eigen_before = g_eigen_mallocs.load();
-  CHECK(allocations(fumanoid, sink) == 0);
-  CHECK(allocations(op3, sink) == 0);
-  CHECK(allocations(g1, sink) == 0);
-  CHECK(g_eigen_mallocs.load() == eigen_before);
+  CHECK(allocations(fumanoid, sink).none());
+  CHECK(allocations(op3, sink).none());
+  CHECK(allocations(g1, sink).none());
   CHECK(std::isfinite(static_cast<double>(sink)));
 }

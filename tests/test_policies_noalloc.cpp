@@ -1,14 +1,14 @@
 // Proves that the per-frame calls of every policy (controllers, command
 // filters, speed limiters, contact, CoP, fall detection) never allocate:
-// a counting global operator new, in this test executable only.
+// both witnesses of support/alloc_counter.hpp (operator new and Eigen's heap).
+#include "support/alloc_counter.hpp"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <cstdlib>
-#include <new>
 
 #include "legkit/control/pid.hpp"
 #include "legkit/filter/exponential_smoothing.hpp"
@@ -22,25 +22,6 @@
 #include "legkit/sensors/fall_detector.hpp"
 #include "legkit/sensors/foot_contact.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 TEST_CASE_TEMPLATE("no heap allocation in any policy's per-frame call", S, float, double) {
   using C = legkit::WalkCommand<S>;
@@ -63,40 +44,36 @@ TEST_CASE_TEMPLATE("no heap allocation in any policy's per-frame call", S, float
   legkit::FallDetector<S> fall;
   S sink = S(0);
 
-  const long before = g_allocations.load();
-  for (int k = 0; k < 1000; ++k) {
-    const S x = S(k % 17) * S(0.1) - S(0.8);
-    const S bad = (k % 50 == 0) ? std::numeric_limits<S>::quiet_NaN() : x;
-    sink += pid.update(bad, S(0.1) * x) + pd.update(x, S(0));
-    const C d(x, S(0.5) * x, bad);
-    sink += unit_map.update(d)(0) + moving_average.update(d)(1) + exponential.update(d)(2) + kalman.update(d)(0);
-    const C big = S(3) * d;
-    sink += box.limit(big).command(0) + octahedron.limit(big).command(1) + ellipsoids.limit(big).command(2);
-    sink += std::min(box.shape(big) + octahedron.shape(big), S(10)) + std::min(ellipsoids.shape(big), S(10));
-    const legkit::FootLoadCells<S> left{{S(10) + x, S(12), bad, S(9)}}, right{{S(1), S(0), S(2), S(1) - x}};
-    const auto u = contact.update(0.01 * k, left, right);
-    sink += u.loaded[0] ? S(1) : S(0);
-    sink += legkit::center_of_pressure(left).p_Foot_cop_m.x() + legkit::lateral_load_difference(right).d_N;
-    legkit::ImuReading<S> imu;
-    imu.roll_rad = S(0.01) * x;
-    imu.pitch_rad = bad;
-    sink += fall.update(0.01 * k, imu).falling ? S(1) : S(0);
-    sink += legkit::tilt_from_accelerometer(imu.accel_m_s2)(0);
-    if (k % 300 == 0) {
-      pid.reset();
-      moving_average.reset();
-      exponential.reset();
-      kalman.reset();
-      contact.reset();
-      fall.reset();
+  const auto seen = legkit::testing::count_allocations([&] {
+    for (int k = 0; k < 1000; ++k) {
+      const S x = S(k % 17) * S(0.1) - S(0.8);
+      const S bad = (k % 50 == 0) ? std::numeric_limits<S>::quiet_NaN() : x;
+      sink += pid.update(bad, S(0.1) * x) + pd.update(x, S(0));
+      const C d(x, S(0.5) * x, bad);
+      sink += unit_map.update(d)(0) + moving_average.update(d)(1) + exponential.update(d)(2) + kalman.update(d)(0);
+      const C big = S(3) * d;
+      sink += box.limit(big).command(0) + octahedron.limit(big).command(1) + ellipsoids.limit(big).command(2);
+      sink += std::min(box.shape(big) + octahedron.shape(big), S(10)) + std::min(ellipsoids.shape(big), S(10));
+      const legkit::FootLoadCells<S> left{{S(10) + x, S(12), bad, S(9)}}, right{{S(1), S(0), S(2), S(1) - x}};
+      const auto u = contact.update(0.01 * k, left, right);
+      sink += u.loaded[0] ? S(1) : S(0);
+      sink += legkit::center_of_pressure(left).p_Foot_cop_m.x() + legkit::lateral_load_difference(right).d_N;
+      legkit::ImuReading<S> imu;
+      imu.roll_rad = S(0.01) * x;
+      imu.pitch_rad = bad;
+      sink += fall.update(0.01 * k, imu).falling ? S(1) : S(0);
+      sink += legkit::tilt_from_accelerometer(imu.accel_m_s2)(0);
+      if (k % 300 == 0) {
+        pid.reset();
+        moving_average.reset();
+        exponential.reset();
+        kalman.reset();
+        contact.reset();
+        fall.reset();
+      }
     }
-  }
-  const long after = g_allocations.load();
-  CHECK(after - before == 0);
-  {  // the counter works: one allocation is seen
-    void* volatile p = operator new(16);
-    operator delete(p);
-    CHECK(g_allocations.load() - after == 1);
-  }
+  });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
   CHECK(std::isfinite(sink));
 }

@@ -2,23 +2,14 @@
 // trajectory (zmp/com_trajectory.hpp), tracking of a 10-step walk, bad input in the
 // per-step call, and proof that the per-step call does not allocate.
 
-// Allocation detectors: Eigen's own heap goes through std::malloc (not operator new),
-// so EIGEN_RUNTIME_NO_MALLOC is turned on and its check routed to a counter that also
-// works under -DNDEBUG; every other allocation is caught by the operator new below.
-#include <atomic>
-static std::atomic<long> g_eigen_malloc_violations{0};
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x)                                   \
-  do {                                                    \
-    if (!(x)) g_eigen_malloc_violations.fetch_add(1);     \
-  } while (false)
+// Allocation witnesses (operator new and Eigen's heap): support/alloc_counter.hpp, first.
+#include "support/alloc_counter.hpp"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <random>
 #include <vector>
 
@@ -31,24 +22,6 @@ static std::atomic<long> g_eigen_malloc_violations{0};
 #include "legkit/zmp/preview_controller.hpp"
 #include "legkit/zmp/zmp_reference.hpp"
 
-// The replacements below pair malloc/free correctly; GCC 12 cannot see that once they
-// are inlined into std::allocator and warns (false positive).
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-static std::atomic<long> g_new_calls{0};
-void* operator new(std::size_t n) {
-  g_new_calls.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  g_new_calls.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 template struct legkit::zmp::Footstep<float>;
 template struct legkit::zmp::Footstep<double>;
@@ -325,27 +298,16 @@ TEST_CASE_TEMPLATE("Per-step call does not allocate (operator new and Eigen mall
   const Eigen::Index steps = r.rows() - c.horizon() - 1;
   REQUIRE(steps > 100);
 
-  // the detectors detect
-  const long new0 = g_new_calls.load(), eig0 = g_eigen_malloc_violations.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  { Eigen::Matrix<T, Eigen::Dynamic, 1> v(7); (void)v; }
-  Eigen::internal::set_is_malloc_allowed(true);
-  { std::vector<int> v(3); (void)v; }
-  CHECK(g_eigen_malloc_violations.load() > eig0);
-  CHECK(g_new_calls.load() > new0);
-
   T checksum = T(0);
-  const long new1 = g_new_calls.load(), eig1 = g_eigen_malloc_violations.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (Eigen::Index k = 0; k < steps; ++k) {
-    const auto a = c.step(r.col(0).segment(k, c.horizon() + 1), sx);  // contiguous view
-    const auto b = c.step(r.col(1).segment(k, c.horizon() + 1), sy);
-    const auto d = c.step(rt.row(0).segment(k, c.horizon() + 1).transpose(), sz);  // strided
-    checksum += a.jerk_mps3 + b.zmp_m + d.com(0);
-  }
-  Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(g_new_calls.load() == new1);
-  CHECK(g_eigen_malloc_violations.load() == eig1);
+  const auto seen = legkit::testing::count_allocations([&] {
+    for (Eigen::Index k = 0; k < steps; ++k) {
+      const auto a = c.step(r.col(0).segment(k, c.horizon() + 1), sx);  // contiguous view
+      const auto b = c.step(r.col(1).segment(k, c.horizon() + 1), sy);
+      const auto d = c.step(rt.row(0).segment(k, c.horizon() + 1).transpose(), sz);  // strided
+      checksum += a.jerk_mps3 + b.zmp_m + d.com(0);
+    }
+  });
+  CHECK(seen.none());
   CHECK(std::isfinite(checksum));
   // strided view: same answer up to summation order
   CHECK(double((sx.x - sz.x).cwiseAbs().maxCoeff()) <= (sizeof(T) == 4 ? 1e-4 : 1e-10));
