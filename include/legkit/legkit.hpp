@@ -20,6 +20,7 @@
 #include "legkit/chain/jacobian.hpp"
 #include "legkit/chain/joint_kinds.hpp"
 #include "legkit/chain/model.hpp"
+#include "legkit/chain/model_check.hpp"
 #include "legkit/chain/numeric_ik.hpp"
 #include "legkit/chain/origin.hpp"
 

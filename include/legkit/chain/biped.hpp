@@ -56,8 +56,10 @@ const Vec3<Scalar_>& center_of_mass(const Biped<LegChain_, Scalar_>& robot,
                                     const Eigen::MatrixBase<DR>& q_right) noexcept {
   const Vec3<Scalar_> c_l = center_of_mass(robot.left, data.left, q_left);
   const Vec3<Scalar_> c_r = center_of_mass(robot.right, data.right, q_right);
+  // A massless (or invalid, see check() in model_check.hpp) robot gives the torso origin, not NaN.
+  const Scalar_ inv_m = robot.total_mass > Scalar_(0) ? Scalar_(1) / robot.total_mass : Scalar_(0);
   data.p_com = (robot.upper_mass * robot.upper_com + robot.left.total_mass * c_l +
-                robot.right.total_mass * c_r) / robot.total_mass;
+                robot.right.total_mass * c_r) * inv_m;
   return data.p_com;
 }
 
@@ -69,8 +71,9 @@ void com_jacobian(const Biped<LegChain_, Scalar_>& robot, const BipedData<LegCha
                   Eigen::MatrixBase<JL>& Jl, Eigen::MatrixBase<JR>& Jr) noexcept {
   com_jacobian(robot.left, data.left, Jl);
   com_jacobian(robot.right, data.right, Jr);
-  Jl *= robot.left.total_mass / robot.total_mass;
-  Jr *= robot.right.total_mass / robot.total_mass;
+  const Scalar_ inv_m = robot.total_mass > Scalar_(0) ? Scalar_(1) / robot.total_mass : Scalar_(0);
+  Jl *= robot.left.total_mass * inv_m;
+  Jr *= robot.right.total_mass * inv_m;
 }
 
 }  // namespace legkit
