@@ -2,8 +2,11 @@
 // models of a chain with every joint kind. Oracles: no crash or UB for any
 // numbers; for a plausible model (lengths within 1 m, angles within 2π, masses
 // in [1e-3, 10] kg) and a finite q within 10 rad, every output is finite and
-// every body rotation orthonormal.
+// every body rotation orthonormal, and the model passes check(); for any
+// numbers check() accepts (chain/model_check.hpp) and |q| <= 1e3 (a prismatic
+// joint's 1e30 m is out of any model), every output is finite.
 #include "fuzz_support.hpp"
+#include "legkit/chain/model_check.hpp"
 #include "legkit/chain/center_of_mass.hpp"
 #include "legkit/chain/forward_kinematics.hpp"
 #include "legkit/chain/jacobian.hpp"
@@ -40,7 +43,11 @@ template <class S> void run(legkit::fuzz::Input& in) {
   const legkit::Vec3<S> c = legkit::center_of_mass(model, data, q);
   legkit::Mat<S, 3, N> J_com;
   legkit::com_jacobian(model, data, q, J_com);
-  if (!plausible) return;  // hostile numbers: the oracle is "no crash, no UB"
+  const bool accepted = legkit::check(g).ok() && legkit::check(model).ok();
+  if (accepted && q.allFinite() && q.cwiseAbs().maxCoeff() <= S(1e3))
+    LEGKIT_FUZZ_REQUIRE(X.p.allFinite() && X.R.allFinite() && J.allFinite() && c.allFinite() && J_com.allFinite());
+  if (!plausible) return;  // hostile numbers: beyond the above, "no crash, no UB"
+  LEGKIT_FUZZ_REQUIRE(accepted);
   LEGKIT_FUZZ_REQUIRE(X.p.allFinite() && X.R.allFinite() && J.allFinite() && c.allFinite() && J_com.allFinite());
   const S tol = std::is_same_v<S, float> ? S(1e-4) : S(1e-10);
   for (const auto& Xi : data.X_BaseBody)

@@ -107,3 +107,17 @@ TEST_CASE_TEMPLATE("a massless Biped is refused and its CoM and CoM Jacobians st
                                          Inertial<double>{-1.0, {0.0, 0.0, 0.0}});
   CHECK(check(negative).error == ConfigError::negative);
 }
+
+TEST_CASE_TEMPLATE("a parallelogram bar of absurd length is refused (found by fuzz_chain)", S, float, double) {
+  auto g = fumanoid::leg_geometry<double>(Side::left);
+  bool found = false;
+  for (std::size_t i = 0; i < fumanoid::LegChain::n_joints; ++i)
+    if (fumanoid::LegChain::kinds[i] == JointKind::parallelogram) {
+      auto bad = g;
+      bad.joints[i].bar[1] = -std::numeric_limits<double>::max();
+      CHECK(check(Model<fumanoid::LegChain, S>(bad)).error ==
+            (std::is_same_v<S, float> ? ConfigError::not_finite : ConfigError::magnitude));
+      found = true;
+    }
+  CHECK(found);
+}

@@ -34,9 +34,12 @@ template <class Chain_, class Scalar_> void check_model(ConfigChecker& c, const 
     c.require(j.p0.cwiseAbs().maxCoeff() <= Scalar_(model_magnitude_max), ConfigError::magnitude,
               "joints[].origin (translation)");
     c.require(all_finite(j.bar), ConfigError::not_finite, "joints[].bar");
+    c.require(j.bar.cwiseAbs().maxCoeff() <= Scalar_(model_magnitude_max), ConfigError::magnitude, "joints[].bar");
     c.require(std::isfinite(double(j.dh_theta)) && std::isfinite(double(j.dh_d)) && std::isfinite(double(j.dh_r)) &&
                   std::isfinite(double(j.dh_cos_alpha)) && std::isfinite(double(j.dh_sin_alpha)),
               ConfigError::not_finite, "joints[].dh");
+    c.require(std::abs(double(j.dh_d)) <= model_magnitude_max && std::abs(double(j.dh_r)) <= model_magnitude_max,
+              ConfigError::magnitude, "joints[].dh");
     check_body(c, j.mass, j.mass_com, "joints[].body.mass", "joints[].body.com");
     check_body(c, j.bar_mass, j.bar_com, "joints[].bar_body.mass", "joints[].bar_body.com");
   }
