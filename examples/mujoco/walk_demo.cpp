@@ -3,7 +3,7 @@
 // of 72 mm and 4 steps/s, synchronised to its load cells, then stops; prints
 // its speed and steps as it goes and what it reached.
 //
-//   walk_demo [--robot fumanoid|op3] [--step MM] [--seed N] [--csv FILE] [--render DIR]
+//   walk_demo [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR]
 //
 // --render DIR: records the walk (examples/mujoco/sim/recorder.hpp) into
 // DIR/walk_demo_ROBOT/*.png, DIR/walk_demo_ROBOT.mp4 and .webp.
@@ -25,7 +25,10 @@ int main(int argc, char** argv) try {
   for (int i = 1; i < argc; ++i) {
     const auto arg = [&](const char* n) { return std::strcmp(argv[i], n) == 0 && i + 1 < argc; };
     if (arg("--robot")) {
-      s.robot = std::strcmp(argv[++i], "op3") == 0 ? sim::WalkRobot::op3 : sim::WalkRobot::fumanoid;
+      const char* r = argv[++i];
+      s.robot = std::strcmp(r, "op3") == 0  ? sim::WalkRobot::op3
+                : std::strcmp(r, "g1") == 0 ? sim::WalkRobot::g1
+                                            : sim::WalkRobot::fumanoid;
     } else if (arg("--step")) {
       step_mm = std::atof(argv[++i]);
     } else if (arg("--seed")) {
@@ -36,7 +39,7 @@ int main(int argc, char** argv) try {
     } else if (arg("--render")) {
       s.render.dir = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: %s [--robot fumanoid|op3] [--step MM] [--seed N] [--csv FILE] [--render DIR]\n",
+      std::fprintf(stderr, "usage: %s [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR]\n",
                    argv[0]);
       return 2;
     }
@@ -57,7 +60,8 @@ int main(int argc, char** argv) try {
   s.start_x_m = -3.0;
   s.duration_s = 6.0 / v + 5.0;
   s.keep_log = true;
-  s.render.name = std::string("walk_demo_") + (s.robot == sim::WalkRobot::op3 ? "op3" : "fumanoid");
+  s.render.name = std::string("walk_demo_") +
+                  (s.robot == sim::WalkRobot::op3 ? "op3" : s.robot == sim::WalkRobot::g1 ? "g1" : "fumanoid");
   char caption[96];
   std::snprintf(caption, sizeof caption, "%s, legkit walker: %.0f mm steps, %.0f steps/s", sim::to_string(s.robot), step_mm, f);
   s.render.caption = caption;

@@ -74,6 +74,7 @@
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/phase_clock.hpp"
 #include "legkit/gait/sagittal.hpp"
+#include "legkit/gait/stance.hpp"
 #include "legkit/gait/stabilizer.hpp"
 #include "legkit/gait/step_plan.hpp"
 #include "legkit/gait/turn.hpp"
@@ -90,3 +91,4 @@
 #include "legkit/robots/op3_walk.hpp"
 #include "legkit/robots/servo_units.hpp"
 #include "legkit/robots/unitree_g1.hpp"
+#include "legkit/robots/unitree_g1_walk.hpp"

@@ -5,6 +5,8 @@
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
+#include "legkit/gait/phase_clock.hpp"
+#include "legkit/robots/unitree_g1_walk.hpp"
 #include "legkit/sensors/center_of_pressure.hpp"
 
 #include <algorithm>
@@ -12,15 +14,26 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <type_traits>
 
 namespace legkit::sim {
 
-const char* to_string(WalkRobot r) { return r == WalkRobot::fumanoid ? "FUmanoid" : "OP3"; }
+const char* to_string(WalkRobot r) {
+  return r == WalkRobot::fumanoid ? "FUmanoid" : r == WalkRobot::op3 ? "OP3" : "Unitree G1";
+}
 const char* to_string(WeightShiftKind k) { return k == WeightShiftKind::lipm ? "LIPM sway" : "sine sway"; }
 
 gait::WalkerParams<double> walk_params(WalkRobot r) {
   gait::WalkerParams<double> p;  // 4 steps/s (thesis §8), 2 cm lift, slow start of 4 steps
   if (r == WalkRobot::op3) p.lift_m = 0.02;  // assumed for the 0.28 m OP3 as for the FUmanoid
+  if (r == WalkRobot::g1) {
+    // The pendulum frequency of its leg, f = 1/(τ·√(l/g)) = 1.44 steps/s for
+    // l = 0.67 m (thesis §6.3, τ = 2.8): the only frequency it stepped at here
+    // (2 and 2.5 steps/s fell within 3 s); the FUmanoid's 2 cm lift (3 cm fell).
+    // The model has no foot load cells: open loop, no step synchronisation.
+    p.steps_per_s = gait::pendulum_step_frequency(unitree_g1::WalkAdaptor<double>().leg_length());
+    p.synchronise = false;
+  }
   return p;
 }
 
@@ -36,6 +49,13 @@ namespace {
 template <class S> struct LipmPolicies : gait::DefaultPolicies<S> {};
 template <class S> struct SinePolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::SineSway<S>;
+};
+/// A robot without foot load cells (the G1 model): open loop.
+template <class S> struct LipmOpenLoopPolicies : gait::DefaultPolicies<S> {
+  using Contact = gait::NoContactSensing<S>;
+};
+template <class S> struct SineOpenLoopPolicies : SinePolicies<S> {
+  using Contact = gait::NoContactSensing<S>;
 };
 
 /// Where the robot's four foot sensors sit relative to its sole point (foot frame).
@@ -208,11 +228,13 @@ WalkResult run_robot(Simulation& sim, const Adaptor& robot, const WalkSetup& set
   gait::WalkerParts<P> parts;
   if constexpr (requires { parts.weight_shift.amplitude_m; }) parts.weight_shift.amplitude_m = setup.sine_sway_m;
   if constexpr (requires { parts.weight_shift.gain; }) parts.weight_shift.gain = setup.lipm_gain;
-  FootContactParams<S> cp;  // calibrated as before a match (thesis §4.2.1): the cells' offsets, the weight
-  cp.cell_offset_N = sim.load_cell_offsets_N();
-  cp.loaded_start_N = {weight_N, weight_N};
-  cp.cell_saturation_N = sim.description().load_cells.full_scale_N;
-  parts.contact = gait::SensedContact<S>(cp);
+  if constexpr (std::is_same_v<typename P::Contact, gait::SensedContact<S>>) {
+    FootContactParams<S> cp;  // calibrated as before a match (thesis §4.2.1): the cells' offsets, the weight
+    cp.cell_offset_N = sim.load_cell_offsets_N();
+    cp.loaded_start_N = {weight_N, weight_N};
+    cp.cell_saturation_N = sim.description().load_cells.full_scale_N;
+    parts.contact = gait::SensedContact<S>(cp);
+  }
   gait::Walker<Adaptor, P> walker(robot, setup.params, parts);
   return drive(sim, walker, robot, setup);
 }
@@ -246,6 +268,14 @@ WalkResult run_walk(const WalkSetup& setup_in) {
     const double weight = fumanoid::total_mass(g) * gravity_v<double>;
     return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                        : run_robot<SinePolicies>(sim, robot, setup, weight);
+  }
+  if (setup.robot == WalkRobot::g1) {
+    Simulation sim(unitree_g1_description());
+    perturb(sim, setup.perturb, setup);
+    if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
+    const unitree_g1::WalkAdaptor<double> robot;
+    return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmOpenLoopPolicies>(sim, robot, setup, 0.0)
+                                                       : run_robot<SineOpenLoopPolicies>(sim, robot, setup, 0.0);
   }
   Simulation sim(op3_description());
   perturb(sim, setup.perturb, setup);

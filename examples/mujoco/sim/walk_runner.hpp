@@ -1,5 +1,5 @@
 // Walking in MuJoCo with the library's walker (legkit/gait/walker.hpp): one
-// run of the FUmanoid or the OP3 — a behaviour sending commands at 20 Hz
+// run of the FUmanoid, the OP3 or the Unitree G1 — a behaviour sending commands at 20 Hz
 // (thesis §6.4.1), the walker once per frame on the robot's sensors, seeded
 // perturbations — measured the way the thesis measured its robot (§8):
 // distance until a fall or the field's edge, time, speed, drift, step timing.
@@ -21,7 +21,7 @@
 
 namespace legkit::sim {
 
-enum class WalkRobot { fumanoid, op3 };
+enum class WalkRobot { fumanoid, op3, g1 };
 const char* to_string(WalkRobot r);
 
 /// The weight-shift policy of the run (gait/weight_shift.hpp).
