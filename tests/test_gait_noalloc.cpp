@@ -88,6 +88,49 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame", S, float, double) {
   CHECK(lb.n > 50);
 }
 
+namespace {
+/// Footsteps, a positioning step and kicks (thesis §7) between frames.
+template <class W> double motion_frames(W& w, Listener& l) {
+  using S = typename W::Scalar;
+  static_assert(noexcept(w.push_footstep(std::declval<const gait::Footstep<S>&>())));
+  static_assert(noexcept(w.positioning_step(S(0), S(0), S(0))));
+  static_assert(noexcept(w.kick(std::declval<const gait::KickRequest<S>&>())));
+  w.listeners().add(l);
+  SensorReadings<S> s;
+  s.imu.accel_m_s2 = Vec3<S>(S(0), S(0), gravity_v<S>);
+  double sink = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    s.time_s = 0.01 * k;
+    if (k == 0)
+      for (int i = 0; i < 20; ++i)  // beyond the queue's capacity: refused, never grown
+        sink += double(w.push_footstep({i % 2 ? Side::right : Side::left, S(0.03), S(0), S(0)}));
+    if (k == 900) w.set_command({S(0.2), S(0), S(0)});
+    if (k == 900) w.start();
+    if (k > 1300 && k < 1600) sink += double(w.kick({S(0.02) * S(k % 20), S(0.05), gait::KickFoot::nearer}).status);
+    if (k == 2000) sink += double(w.positioning_step(S(0.04), S(-0.02), S(-0.1)).status);
+    const auto f = w.update(s);
+    sink += static_cast<double>(f.q.sum());
+  }
+  return sink;
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("no heap allocation with footsteps, kicks and positioning steps", S, float, double) {
+  const fumanoid::WalkAdaptor<S> fu;
+  gait::Walker<fumanoid::WalkAdaptor<S>> a(fu);
+  Listener la;
+  const long new_before = g_new_calls.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  const double sink = motion_frames(a, la);
+  Eigen::internal::set_is_malloc_allowed(true);
+  const long new_calls = g_new_calls.load() - new_before;
+  INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
+  CHECK(new_calls == 0);
+  CHECK(g_eigen_mallocs.load() == 0);
+  CHECK(std::isfinite(sink));
+  CHECK(la.n > 50);
+}
+
 TEST_CASE("the witnesses work: a dynamic Eigen matrix and a std::vector are counted") {
   const long eigen_before = g_eigen_mallocs.load();
   const long new_before = g_new_calls.load();

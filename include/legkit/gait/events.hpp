@@ -4,6 +4,7 @@
 #pragma once
 
 #include "legkit/chain/geometry.hpp"
+#include "legkit/gait/footstep.hpp"
 #include "legkit/gait/step_plan.hpp"
 #include "legkit/sensors/fall_detector.hpp"
 
@@ -51,6 +52,12 @@ template <class Scalar_> struct WalkerEvent {
   ImpactTiming timing = ImpactTiming::none;
   Scalar_ impact_error_s = Scalar_(0);  ///< step_completed: impact time − planned end (< 0 early, > 0 late)
   FallDirection direction = FallDirection::none;  ///< fall
+  /// step_completed: where the completed step's plan came from, and its
+  /// placement (the swing foot's landing pose relative to the support foot
+  /// minus the neutral spacing, from the plan: footstep.hpp).
+  StepSource source = StepSource::command;
+  Footstep<Scalar_> placement{};
+  std::uint32_t footstep_id = 0;  ///< step_completed of a queued step: its id (0 otherwise)
 };
 
 /// Up to Capacity listeners, each a function pointer and a context; no heap.

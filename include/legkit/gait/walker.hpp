@@ -22,7 +22,8 @@ namespace legkit::gait {
 /// throws or calls virtually; every joint target is finite and inside the
 /// robot's limits whatever the input (bad input is reported in the frame's
 /// WalkerReport). Holds state: one instance per robot, not shared between threads.
-template <WalkerRobot R, class P = DefaultPolicies<typename R::Scalar>, std::size_t Listeners = 8>
+template <WalkerRobot R, class P = DefaultPolicies<typename R::Scalar>, std::size_t Listeners = 8,
+          std::size_t Queue = 16>
   requires CommandFilter<typename P::Filter> && SpeedLimiter<typename P::Limiter> &&
            SagittalOscillator<typename P::Sagittal> && LiftOscillator<typename P::Lift> &&
            HeightPolicy<typename P::Height> && LateralOscillator<typename P::Lateral> &&
@@ -65,6 +66,139 @@ class Walker {
   /// Finish the current step, then one closing step to the stance (thesis §6.1.3).
   void stop() noexcept {
     if (state_ == WalkerState::starting || state_ == WalkerState::walking) stop_requested_ = true;
+    queue_.clear();
+    footstep_mode_ = false;
+  }
+
+  // ---- motions from walking (thesis §7) --------------------------------------
+
+  /// Footstep interface: queues one exact step (footstep.hpp) and enters
+  /// footstep mode, starting the walk if the walker stands. Steps are served
+  /// in order, one per step, bypassing the filter and the limiter; a step for
+  /// the foot that is not next is preceded by a step in place; an empty queue
+  /// at a step boundary means FootstepParams::empty_queue. Refused (reason
+  /// returned, nothing queued): non-finite, closing the feet, beyond the reach,
+  /// queue full, fallen, invalid parameters.
+  FootstepStatus push_footstep(const Footstep<Scalar>& step) noexcept {
+    const FootstepStatus c = check_footstep(step);
+    if (c != FootstepStatus::ok) return c;
+    if (!params_.footsteps.reachable(step)) return FootstepStatus::out_of_reach;
+    if (!queue_.push({step, StepSource::footstep, false, next_id_})) return FootstepStatus::queue_full;
+    ++next_id_;
+    footstep_mode_ = true;
+    if (state_ == WalkerState::standing) start();
+    return FootstepStatus::ok;
+  }
+
+  /// Positioning step: one exact step (the swing foot's placement relative to
+  /// the support foot, footstep.hpp) with the foot nearer the target (y, then
+  /// yaw, decide; else the foot that swings next), clamped to the reach
+  /// (status clamped, the step says where), then the speed is zero and the
+  /// walker stands. Replaces queued footsteps; starts the walk if standing.
+  PositioningResult<Scalar> positioning_step(const Scalar& x_m, const Scalar& y_m, const Scalar& yaw_rad) noexcept {
+    PositioningResult<Scalar> r;
+    const Side side = y_m > Scalar(0)     ? Side::left
+                      : y_m < Scalar(0)   ? Side::right
+                      : yaw_rad > Scalar(0) ? Side::left
+                      : yaw_rad < Scalar(0) ? Side::right
+                                            : next_swing();
+    r.step = {side, x_m, y_m, yaw_rad};
+    if (state_ == WalkerState::fallen) r.status = FootstepStatus::fallen;
+    else if (!valid_ || !params_.footsteps.valid()) r.status = FootstepStatus::invalid_config;
+    else if (!params_.footsteps.finite(r.step)) r.status = FootstepStatus::nonfinite;
+    if (r.status != FootstepStatus::ok) return r;
+    bool clamped = false;
+    r.step = params_.footsteps.clamp(r.step, clamped);  // inward parts (legs crossing) become 0
+    r.status = check_footstep(r.step);
+    if (r.status != FootstepStatus::ok) return r;
+    queue_.clear();
+    footstep_mode_ = false;
+    queue_.push({r.step, StepSource::positioning, true, next_id_++});
+    parts_.filter.reset();  // the speed is zero after the step
+    stop_requested_ = false;
+    if (state_ == WalkerState::standing) start();
+    r.status = clamped ? FootstepStatus::clamped : FootstepStatus::ok;
+    return r;
+  }
+
+  /// Kick while walking (thesis §7, kick.hpp): queues the approach step of the
+  /// non-kicking foot (its length puts the kicking foot's mid-swing at the
+  /// ball) and the kick step at the maximum step length (FootstepParams::
+  /// max_forward_m); if the kicking foot swings next, one step at the running
+  /// step's length comes first. The walk goes on with the command afterwards.
+  KickResult<Scalar> kick(const KickRequest<Scalar>& req) noexcept {
+    KickResult<Scalar> k;
+    const FootstepParams<Scalar>& fp = params_.footsteps;
+    const KickParams<Scalar>& kp = params_.kick;
+    k.foot = req.foot == KickFoot::left    ? Side::left
+             : req.foot == KickFoot::right ? Side::right
+             : req.ball_y_m < Scalar(0)    ? Side::right
+                                           : Side::left;
+    if (state_ == WalkerState::fallen) return refuse(k, KickStatus::fallen);
+    if (!valid_ || !fp.valid() || !kp.valid()) return refuse(k, KickStatus::invalid_config);
+    if (!legkit::detail::is_finite(req.ball_x_m) || !legkit::detail::is_finite(req.ball_y_m))
+      return refuse(k, KickStatus::nonfinite);
+    if (state_ != WalkerState::walking || stop_requested_) return refuse(k, KickStatus::not_walking);
+    if (!queue_.empty() || footstep_mode_) return refuse(k, KickStatus::busy);
+    const Side kf = k.foot, other = kf == Side::left ? Side::right : Side::left;
+    const Odometry<Scalar> nk = sole(kf, Offset{});
+    if (std::abs(req.ball_y_m - nk.y) > kp.lateral_window_m) return refuse(k, KickStatus::lateral);
+    // The torso's advance until the kick step's mid-swing, from the oscillators'
+    // step ends (a foot lands at +s/2 and leaves at −s/2 of its step's length s).
+    const Scalar s = legkit::detail::clamp(plan_.length_m, -fp.max_backward_m, fp.max_forward_m);
+    const Scalar s_max = fp.max_forward_m;
+    const Side sw = clock_.swing_side();
+    Scalar ahead = offset(clock_.leg(sw == Side::left ? Side::right : Side::left), clock_.step_progress()).x +
+                   plan_.length_m / Scalar(2);
+    const bool extra = sw != kf;  // the kicking foot would swing next: one step first
+    if (extra) ahead += s;
+    // Approach step a, kick step s_max: the torso advances s/2 + a/2, then
+    // a/4 + s_max/4 to mid-swing, where the kicking foot is (s_max − a)/4
+    // ahead of its neutral place. Contact there gives a linear equation in a.
+    const Scalar a = Scalar(2) * (req.ball_x_m - ahead - s / Scalar(2) - s_max / Scalar(2) - nk.x - kp.contact_x_m);
+    k.approach_m = a;
+    if (a > s_max) return refuse(k, KickStatus::too_far);
+    if (a < kp.min_approach_m || a < -fp.max_backward_m) return refuse(k, KickStatus::too_close);
+    if (extra) queue_.push({{kf, s, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
+    queue_.push({{other, a, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
+    queue_.push({{kf, s_max, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
+    k.steps = extra ? 3u : 2u;
+    k.status = KickStatus::accepted;
+    return k;
+  }
+
+  /// Drops every queued step and leaves footstep mode (the command walks again).
+  void clear_footsteps() noexcept {
+    queue_.clear();
+    footstep_mode_ = false;
+  }
+  [[nodiscard]] const FootstepQueue<Scalar, Queue>& footsteps() const noexcept { return queue_; }
+  [[nodiscard]] bool footstep_mode() const noexcept { return footstep_mode_; }
+
+  /// The placement (footstep.hpp) a plan gives the swing foot of a step, from
+  /// the oscillators' ends of the step.
+  [[nodiscard]] Footstep<Scalar> placement(const StepPlan<Scalar>& p, Side swing) const noexcept {
+    const Side sup = swing == Side::left ? Side::right : Side::left;
+    LegPhase<Scalar> ps, pt;
+    ps.side = swing;
+    ps.swing = true;
+    ps.tick = ticks_per_step<Scalar>;
+    ps.u = Scalar(1);
+    pt.side = sup;
+    pt.swing = false;
+    pt.tick = ticks_per_cycle<Scalar>;
+    pt.u = Scalar(1);
+    const Footstep<Scalar> rel = relative(sole(swing, oscillators(ps, p)), sole(sup, oscillators(pt, p)));
+    const Footstep<Scalar> rel0 = relative(sole(swing, Offset{}), sole(sup, Offset{}));
+    return {swing, rel.x_m - rel0.x_m, rel.y_m - rel0.y_m, rel.yaw_rad - rel0.yaw_rad};
+  }
+  /// Sole a relative to sole b in the frame midway between their yaws (footstep.hpp).
+  [[nodiscard]] static Footstep<Scalar> relative(const Odometry<Scalar>& a, const Odometry<Scalar>& b) noexcept {
+    using std::cos;
+    using std::sin;
+    const Scalar m = (a.yaw + b.yaw) / Scalar(2), c = cos(m), sn = sin(m);
+    const Scalar dx = a.x - b.x, dy = a.y - b.y;
+    return {Side::left, c * dx + sn * dy, -sn * dx + c * dy, a.yaw - b.yaw};
   }
   /// Back to standing, every policy reset, listeners kept.
   void reset() noexcept {
@@ -95,6 +229,12 @@ class Walker {
     parts_.fall.reset();
     tilt_.setZero();
     q_ = robot_.stance();
+    queue_.clear();
+    footstep_mode_ = false;
+    source_ = StepSource::command;
+    placement_ = {};
+    footstep_id_ = 0;
+    next_id_ = 1;
   }
 
   EventListeners<Scalar, Listeners>& listeners() noexcept { return listeners_; }
@@ -149,6 +289,8 @@ class Walker {
     f.timing = timing_;
     f.odometry = odometry_;
     f.report.contact_degraded = degraded_;
+    f.source = source_;
+    f.footsteps_queued = queue_.size();
     events_ = nullptr;
     return f;
   }
@@ -228,7 +370,13 @@ class Walker {
   /// The plan and scale of the step that starts now (thesis §6.1.3: the
   /// command only at step boundaries; §7: slow start without direction).
   void next_plan() noexcept {
+    choose_plan();
+    placement_ = placement(plan_, clock_.swing_side());
+  }
+  void choose_plan() noexcept {
     plan_ = {};
+    source_ = StepSource::command;
+    footstep_id_ = 0;
     if (state_ == WalkerState::starting) {
       const std::uint32_t n = params_.slow_start_steps;
       if (ramp_step_ < n) {  // no direction while the step height ramps up: k/n in step k
@@ -245,6 +393,7 @@ class Walker {
     }
     scale_ = Scalar(1);
     plan_.lift_m = params_.lift_m;
+    if (serve_queue()) return;
     const LimitedCommand<Scalar> lc = parts_.limiter.limit(parts_.filter.value());
     report_limiter_ = lc.status;
     clipped_ = lc.clipped();
@@ -324,6 +473,9 @@ class Walker {
     swing_lifted_ = false;
     Event done = event(WalkerEventKind::step_completed, t);
     done.side = swung;
+    done.source = source_;
+    done.placement = placement_;
+    done.footstep_id = footstep_id_;
     done.timing = timing_.last;
     done.impact_error_s = timing_.last_error_s;
     ++steps_;
@@ -339,8 +491,10 @@ class Walker {
       scale_ = Scalar(0);
       closing_step_ = false;
       start_offsets_ = {};
+      footstep_mode_ = false;
       emit(done);
       emit(event(WalkerEventKind::stopped, t));
+      if (!queue_.empty()) start();  // a positioning step asked for while stopping
       return;
     }
     clock_.next_step();
@@ -364,10 +518,82 @@ class Walker {
   }
 
   /// The oscillators' steady-gait offsets for a leg at phase p of the current plan.
-  Offset oscillators(const LegPhase<Scalar>& p) const noexcept {
+  Offset oscillators(const LegPhase<Scalar>& p) const noexcept { return oscillators(p, plan_); }
+  Offset oscillators(const LegPhase<Scalar>& p, const StepPlan<Scalar>& plan) const noexcept {
     const Scalar l = robot_.leg_length();
-    return {parts_.sagittal.x(p, plan_.length_m, l), parts_.lateral.y(p, plan_.width_m),
-            parts_.turn.yaw(p, plan_.turn_rad)};
+    return {parts_.sagittal.x(p, plan.length_m, l), parts_.lateral.y(p, plan.width_m), parts_.turn.yaw(p, plan.turn_rad)};
+  }
+
+  /// The side that swings in the next step that can take a footstep.
+  [[nodiscard]] Side next_swing() const noexcept {
+    if (moving()) return clock_.swing_side() == Side::left ? Side::right : Side::left;
+    return params_.slow_start_steps % 2 == 0 ? Side::left : Side::right;  // after the slow start from the left
+  }
+
+  /// The checks every footstep request shares.
+  FootstepStatus check_footstep(const Footstep<Scalar>& f) const noexcept {
+    const FootstepParams<Scalar>& fp = params_.footsteps;
+    if (state_ == WalkerState::fallen) return FootstepStatus::fallen;
+    if (!valid_ || !fp.valid()) return FootstepStatus::invalid_config;
+    if (!fp.finite(f) || (f.swing != Side::left && f.swing != Side::right)) return FootstepStatus::nonfinite;
+    if (fp.crosses(f) || !plan_for(f).ok) return FootstepStatus::would_cross;
+    return FootstepStatus::ok;
+  }
+
+  /// The plan whose step ends at footstep f (the inverse of placement() for
+  /// oscillators whose feet land at ±s/2, open by 2w and ±φ: the defaults).
+  /// Not ok when the plan would need the swing leg to close the feet.
+  struct PlanFor {
+    StepPlan<Scalar> plan{};
+    bool ok = true;
+  };
+  [[nodiscard]] PlanFor plan_for(const Footstep<Scalar>& f) const noexcept {
+    PlanFor r;
+    const Scalar phi = f.yaw_rad / Scalar(2);  // the feet open by ±φ, the torso's heading stays midway
+    r.plan.length_m = f.x_m;                   // the feet land at ±s/2
+    Scalar w = f.y_m / Scalar(2);              // the feet open by 2w
+    const Scalar out = f.swing == Side::left ? w : -w;
+    if (out < Scalar(0)) {
+      if (out < -params_.footsteps.cross_tolerance) r.ok = false;
+      w = Scalar(0);
+    }
+    r.plan.width_m = w;
+    r.plan.turn_rad = phi;
+    return r;
+  }
+
+  /// Serves the footstep queue at a step boundary (walking); false: the
+  /// command gives the plan.
+  bool serve_queue() noexcept {
+    if (queue_.empty()) {
+      if (!footstep_mode_) return false;
+      source_ = StepSource::in_place;
+      if (params_.footsteps.empty_queue == EmptyQueue::stand) {
+        state_ = WalkerState::stopping;  // this step closes to the stance
+        closing_step_ = true;
+        footstep_mode_ = false;
+      }
+      return true;
+    }
+    const QueuedStep<Scalar>& q = queue_.front();
+    if (q.step.swing != clock_.swing_side()) {  // the other foot first: a step in place
+      source_ = StepSource::in_place;
+      return true;
+    }
+    const StepPlan<Scalar> p = plan_for(q.step).plan;
+    plan_.length_m = p.length_m;
+    plan_.width_m = p.width_m;
+    plan_.turn_rad = p.turn_rad;
+    source_ = q.source;
+    footstep_id_ = q.id;
+    if (q.then_stand) stop_requested_ = true;
+    queue_.pop();
+    return true;
+  }
+
+  static KickResult<Scalar> refuse(KickResult<Scalar> k, KickStatus s) noexcept {
+    k.status = s;
+    return k;
   }
 
   /// The foot's offset at progress u of the current step: the steady gait,
@@ -518,6 +744,11 @@ class Walker {
   Vec<Scalar, 2> tilt_ = Vec<Scalar, 2>::Zero();
   EventListeners<Scalar, Listeners> listeners_{};
   Frame* events_ = nullptr;
+  FootstepQueue<Scalar, Queue> queue_{};
+  bool footstep_mode_ = false;
+  StepSource source_ = StepSource::command;
+  Footstep<Scalar> placement_{};
+  std::uint32_t footstep_id_ = 0, next_id_ = 1;
 };
 
 }  // namespace legkit::gait

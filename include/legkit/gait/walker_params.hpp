@@ -4,6 +4,8 @@
 
 #include "legkit/core/policy_status.hpp"
 #include "legkit/gait/events.hpp"
+#include "legkit/gait/footstep.hpp"
+#include "legkit/gait/kick.hpp"
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/stabilizer.hpp"
 #include "legkit/gait/walker_robot.hpp"
@@ -43,6 +45,11 @@ template <class Scalar_> struct WalkerParams {
   /// A frame-time step beyond this is taken as this, and reported, s
   /// (assumed: 8 frames at the thesis' minimum of 80 frames/s).
   Scalar_ max_frame_dt_s = Scalar_(0.1);
+  /// Footsteps, positioning steps and kicks (thesis §7): their reach and
+  /// geometry. Checked when a motion is requested, not by valid() (walking
+  /// on commands does not use them).
+  FootstepParams<Scalar_> footsteps{};
+  KickParams<Scalar_> kick{};
 
   [[nodiscard]] bool valid() const noexcept {
     using std::isfinite;
@@ -114,6 +121,8 @@ template <class Scalar_, int Dof> struct WalkerFrame {
   Vec<Scalar_, 2> tilt_rad = Vec<Scalar_, 2>::Zero();  ///< torso (roll, pitch) from the attitude source
   std::array<WalkerEvent<Scalar_>, max_events> events{};
   std::size_t n_events = 0;
+  StepSource source = StepSource::command;  ///< where the running step's plan came from
+  std::size_t footsteps_queued = 0;         ///< steps waiting in the footstep queue
 };
 
 }  // namespace legkit::gait
