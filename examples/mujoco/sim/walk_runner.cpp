@@ -59,6 +59,26 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   JointVector q_stance = JointVector::Zero(sim.dof());
   for (int j = 0; j < sim.dof(); ++j) q_stance(j) = stance(j);
   sim.reset(q_stance, setup.start_x_m, setup.start_y_m, setup.start_yaw_rad);
+  const int ball_body = sim.body(ball_body_name);
+  const int ball_geom = sim.geom(ball_geom_name);
+  std::array<int, 2> foot_body{sim.body(sim.description().foot_bodies[0].c_str()),
+                               sim.body(sim.description().foot_bodies[1].c_str())};
+  auto ball_pos = [&]() -> Eigen::Vector3d {
+    const double* p = sim.data()->xpos + 3 * ball_body;
+    return {p[0], p[1], p[2]};
+  };
+  if (ball_body >= 0 && setup.ball) {
+    const int q = sim.model()->jnt_qposadr[sim.model()->body_jntadr[ball_body]];
+    double* qp = sim.data()->qpos + q;
+    qp[0] = setup.ball->p_World_xy.x();
+    qp[1] = setup.ball->p_World_xy.y();
+    qp[2] = setup.ball->radius_m;
+    qp[3] = 1.0;
+    qp[4] = qp[5] = qp[6] = 0.0;
+    mj_forward(sim.model(), sim.data());
+    res.ball_start = ball_pos();
+  }
+  const Vec3<double> n_left = robot.neutral_sole(Side::left), n_right = robot.neutral_sole(Side::right);
   const Truth t0 = sim.truth();
   res.p_start = t0.p_World_torso;
   res.yaw_start = yaw_of(t0.R_World_torso);
@@ -85,8 +105,39 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
       control.command.reset();
       control.start = control.stop = false;
       control.end_run = false;
+      control.footsteps_queued = walker.footsteps().size();
+      control.footsteps.clear();
+      control.positioning.reset();
+      control.kick.reset();
+      control.ball_torso.reset();
+      if (ball_body >= 0) {
+        const Truth tr = sim.truth();
+        const Eigen::Vector3d d = tr.R_World_torso.transpose() * (ball_pos() - tr.p_World_torso);
+        control.ball_torso = Eigen::Vector2d(d.x(), d.y());
+      }
       setup.behaviour(control);
       if (control.command) walker.set_command(*control.command);
+      control.footstep_status.clear();
+      for (const gait::Footstep<double>& fs : control.footsteps) {
+        gait::Footstep<typename Walker::Scalar> c{fs.swing, static_cast<typename Walker::Scalar>(fs.x_m),
+                                                   static_cast<typename Walker::Scalar>(fs.y_m),
+                                                   static_cast<typename Walker::Scalar>(fs.yaw_rad)};
+        control.footstep_status.push_back(walker.push_footstep(c));
+      }
+      if (control.positioning) {
+        using S = typename Walker::Scalar;
+        const auto r = walker.positioning_step(S(control.positioning->x()), S(control.positioning->y()), S(control.positioning->z()));
+        control.positioning_result.status = r.status;
+        control.positioning_result.step = {r.step.swing, double(r.step.x_m), double(r.step.y_m), double(r.step.yaw_rad)};
+      }
+      if (control.kick) {
+        using S = typename Walker::Scalar;
+        const auto r = walker.kick({S(control.kick->ball_x_m), S(control.kick->ball_y_m), control.kick->foot});
+        control.kick_result.status = r.status;
+        control.kick_result.foot = r.foot;
+        control.kick_result.approach_m = double(r.approach_m);
+        control.kick_result.steps = r.steps;
+      }
       if (control.start) {
         if (res.walk_start_s < 0.0 && walker.state() == gait::WalkerState::standing) res.walk_start_s = f.time_s;
         walker.start();
@@ -109,6 +160,22 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
       if (std::getenv("LEGKIT_WALK_DEBUG") && ev.kind != gait::WalkerEventKind::touchdown && ev.kind != gait::WalkerEventKind::lift_off)
         std::fprintf(stderr, "t %.3f %s step %u timing %d err %.3f roll %.3f pitch %.3f\n", f.time_s, gait::to_string(ev.kind), ev.step, int(ev.timing), double(ev.impact_error_s), f.sensors.imu.roll_rad, f.sensors.imu.pitch_rad);
       if (ev.kind != gait::WalkerEventKind::step_completed) continue;
+      {
+        StepRecord rec;
+        rec.t = f.time_s;
+        rec.side = ev.side;
+        rec.source = ev.source;
+        rec.footstep_id = ev.footstep_id;
+        rec.planned = {ev.placement.swing, double(ev.placement.x_m), double(ev.placement.y_m), double(ev.placement.yaw_rad)};
+        const std::size_t a = ev.side == Side::left ? 0 : 1, b = 1 - a;
+        const double ya = yaw_of(f.truth.R_World_sole[a]), yb = yaw_of(f.truth.R_World_sole[b]);
+        const double dyaw = std::remainder(ya - yb, 2.0 * 3.14159265358979323846);
+        const double m = yb + 0.5 * dyaw, c = std::cos(m), sn = std::sin(m);
+        const Eigen::Vector3d d = f.truth.p_World_sole[a] - f.truth.p_World_sole[b];
+        const Vec3<double> n = a == 0 ? Vec3<double>(n_left - n_right) : Vec3<double>(n_right - n_left);
+        rec.placed = {ev.side, c * d.x() + sn * d.y() - n.x(), -sn * d.x() + c * d.y() - n.y(), dyaw};
+        res.step_log.push_back(rec);
+      }
       ++res.steps;
       ++res.timing[static_cast<std::size_t>(ev.timing)];
       if (ev.timing == gait::ImpactTiming::on_time || ev.timing == gait::ImpactTiming::early ||
@@ -121,6 +188,24 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
     }
     res.ik_clamped_frames += (out.report.ik[0].clamped || out.report.ik[1].clamped) ? 1 : 0;
     res.degraded_frames += (out.report.contact_degraded[0] || out.report.contact_degraded[1]) ? 1 : 0;
+    if (ball_body >= 0) {
+      const double* v = sim.data()->cvel + 6 * ball_body;  // rotation, then translation (at the subtree CoM)
+      res.ball_max_speed_m_s = std::max(res.ball_max_speed_m_s, std::hypot(v[3], v[4]));
+      const mjData* dd = sim.data();
+      for (int i = 0; i < dd->ncon; ++i) {
+        const mjContact& c = dd->contact[i];
+        const int other = c.geom1 == ball_geom ? c.geom2 : (c.geom2 == ball_geom ? c.geom1 : -1);
+        if (other < 0) continue;
+        for (std::size_t k = 0; k < 2; ++k)
+          if (sim.model()->geom_bodyid[other] == foot_body[k]) {
+            ++res.ball_foot_frames[k];
+            if (res.ball_first_touch_s < 0.0) {
+              res.ball_first_touch_s = f.time_s;
+              res.ball_first_touch_side = int(k);
+            }
+          }
+      }
+    }
     const Eigen::Vector2d d = f.truth.p_World_torso.head<2>() - res.p_start.head<2>();
     if (cruise_t0 < 0.0 && heading.dot(d) > 1.0) {
       cruise_t0 = f.time_s;
@@ -134,6 +219,7 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
       row.torso_R = f.truth.R_World_torso;
       row.sole = f.truth.p_World_sole;
       row.contact = f.truth.contact;
+      if (ball_body >= 0) row.ball = ball_pos();
       row.state = out.state;
       row.swing = out.swing == Side::left ? 0 : 1;
       row.step_progress = static_cast<double>(out.step_progress);
@@ -197,6 +283,7 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   if (cruise_t0 >= 0.0 && t_end > cruise_t0 + 0.5) res.cruise_speed_m_s = (res.distance_m - cruise_d0) / (t_end - cruise_t0);
   res.impact_error_mean_abs_s = n_errors > 0 ? errors / n_errors : 0.0;
   res.odometry = walker.odometry();
+  if (ball_body >= 0) res.ball_end = ball_pos();
   if (recorder) res.render = recorder->finish();
   return res;
 }
@@ -239,7 +326,9 @@ WalkResult run_walk(const WalkSetup& setup_in) {
   WalkSetup setup = setup_in;
   if (setup.robot == WalkRobot::fumanoid) {
     const fumanoid::RobotGeometry<double> g{};
-    Simulation sim(fumanoid_description(g));
+    FumanoidModelOptions mo;
+    if (setup.ball) mo.world.ball = setup.ball;
+    Simulation sim(fumanoid_description(g, mo));
     perturb(sim, setup.perturb, setup);
     if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
     const fumanoid::WalkAdaptor<double> robot(g);

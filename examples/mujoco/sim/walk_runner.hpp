@@ -7,6 +7,7 @@
 
 #include "harness.hpp"
 #include "recorder.hpp"
+#include "world.hpp"
 
 #include "legkit/gait/walker_params.hpp"
 
@@ -50,6 +51,18 @@ struct WalkControl {
   bool start = false;                            ///< set: walker.start()
   bool stop = false;                             ///< set: walker.stop()
   bool end_run = false;                          ///< set: the run ends after this frame
+  // Motions from walking (thesis §7; legkit/gait/footstep.hpp, kick.hpp).
+  /// The ball's centre in the torso frame (x, y), when the world has one:
+  /// ground truth standing in for the robot's vision.
+  std::optional<Eigen::Vector2d> ball_torso{};
+  std::size_t footsteps_queued = 0;                  ///< in the walker's queue
+  std::vector<gait::Footstep<double>> footsteps{};   ///< set: pushed in order (push_footstep)
+  std::optional<Eigen::Vector3d> positioning{};      ///< set: positioning_step(x, y, yaw)
+  std::optional<gait::KickRequest<double>> kick{};   ///< set: kick(request)
+  // The answers to this call's requests.
+  std::vector<gait::FootstepStatus> footstep_status{};
+  gait::PositioningResult<double> positioning_result{};
+  gait::KickResult<double> kick_result{};
 };
 using Behaviour = std::function<void(WalkControl&)>;
 
@@ -73,6 +86,7 @@ struct WalkSetup {
   bool command_delay = false;  ///< every command one frame late (bus latency)
   double frame_rate_hz = 100.0;
   double settle_s = 0.2;       ///< the robot settles on its stance before the walker's first frame
+  std::optional<BallParams> ball{};  ///< a ball on the field (world.hpp), FUmanoid only
   bool keep_log = false;
   std::string csv_path{};      ///< the harness' per-frame CSV (empty: none)
   /// Offscreen recording (recorder.hpp): set render.dir (and a render.name
@@ -93,6 +107,17 @@ struct WalkLogRow {
   int swing = 0;
   double step_progress = 0.0;
   std::vector<double> q_target, q;
+  std::optional<Eigen::Vector3d> ball{};
+};
+
+/// One completed step: the placement the walker planned (its event) and the
+/// one the feet reached (ground truth at the event, footstep.hpp's convention).
+struct StepRecord {
+  double t = 0.0;
+  Side side = Side::left;
+  gait::StepSource source = gait::StepSource::command;
+  std::uint32_t footstep_id = 0;
+  gait::Footstep<double> planned{}, placed{};
 };
 
 struct WalkResult {
@@ -118,6 +143,13 @@ struct WalkResult {
   gait::Odometry<double> odometry{};
   std::vector<WalkLogRow> log{};
   RenderResult render{};         ///< status off unless WalkSetup::render.dir was set
+  std::vector<StepRecord> step_log{};  ///< every completed step
+  // The ball (WalkSetup::ball).
+  Eigen::Vector3d ball_start = Eigen::Vector3d::Zero(), ball_end = Eigen::Vector3d::Zero();
+  double ball_max_speed_m_s = 0.0;
+  std::array<int, 2> ball_foot_frames{0, 0};  ///< frames the ball touched each foot (by Side)
+  double ball_first_touch_s = -1.0;
+  int ball_first_touch_side = -1;              ///< 0 left, 1 right
 };
 
 WalkResult run_walk(const WalkSetup& setup);

@@ -49,6 +49,17 @@ std::string world_body_mjcf(const WorldOptions& o) {
          " rgba=\"0.8 0.2 0.2 1\"/>\n";
     s += "    </body>\n";
   }
+  if (o.ball) {
+    const BallParams& b = *o.ball;
+    const double I = 2.0 / 3.0 * b.mass_kg * b.radius_m * b.radius_m;  // thin shell
+    s += "    <body name=\"" + std::string(ball_body_name) + "\" pos=\"" + vec(b.p_World_xy.x(), b.p_World_xy.y(), b.radius_m) +
+         "\">\n      <freejoint name=\"ball\"/>\n";
+    s += "      <inertial pos=\"0 0 0\" mass=\"" + num(b.mass_kg) + "\" diaginertia=\"" + vec(I, I, I) + "\"/>\n";
+    s += "      <geom name=\"" + std::string(ball_geom_name) + "\" type=\"sphere\" size=\"" + num(b.radius_m) +
+         "\" contype=\"1\" conaffinity=\"1\" condim=\"6\" friction=\"" +
+         vec(b.friction_slide, b.friction_torsion_m, b.friction_roll_m) + "\" rgba=\"1 0.5 0 1\"/>\n";
+    s += "    </body>\n";
+  }
   return s;
 }
 

@@ -41,9 +41,25 @@ struct PendulumParams {
   [[nodiscard]] Eigen::Vector3d axis() const;
 };
 
+/// The ball (thesis §7's motions): 60 mm across (thesis §6.5) with the mass
+/// of a tennis ball, 57 g (ITF Rules of Tennis, Appendix I: 56.0–59.4 g),
+/// hollow (a thin shell: I = ⅔·m·r²). Rolling friction on the carpet assumed
+/// (not measured): 2 mm of rolling resistance arm, the order of a ball on
+/// needle-felt carpet; sliding friction 0.5 against the carpet and the feet
+/// (assumed). Free to roll; placed by the run at (x, y) on the floor.
+struct BallParams {
+  double radius_m = 0.03;
+  double mass_kg = 0.057;
+  double friction_slide = 0.5;
+  double friction_torsion_m = 0.002;
+  double friction_roll_m = 0.002;
+  Eigen::Vector2d p_World_xy = Eigen::Vector2d(0.3, 0.0);
+};
+
 struct WorldOptions {
   FloorParams floor{};
   std::optional<PendulumParams> pendulum{};
+  std::optional<BallParams> ball{};
 };
 
 /// Names the harness looks up.
@@ -51,6 +67,8 @@ inline constexpr const char* floor_geom_name = "field";
 inline constexpr const char* pendulum_joint_name = "pendulum";
 inline constexpr const char* pendulum_bob_geom_name = "pendulum_bob";
 inline constexpr const char* pendulum_body_name = "pendulum";
+inline constexpr const char* ball_body_name = "ball";
+inline constexpr const char* ball_geom_name = "ball";
 
 /// Geoms of the robot collide with the floor (and the pendulum) but not with
 /// each other: robot geoms use contype 2, conaffinity 1; world geoms 1, 1.

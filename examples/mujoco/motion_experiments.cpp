@@ -1,0 +1,357 @@
+// The motions from walking (thesis §7, legkit/gait/footstep.hpp, kick.hpp) in
+// MuJoCo on the FUmanoid with a ball: kicks from walking, positioning steps,
+// a footstep path around a post and back. Seeded; every figure with its run
+// count and seeds.
+//
+//   motion_experiments [--runs N] [--readme FILE]
+//
+// --runs: kicks and positioning steps per experiment (default 20 kicks, 50
+// positioning steps; N sets both); --readme: replace the block between
+// <!-- motion_experiments:begin --> and <!-- motion_experiments:end --> in FILE
+// (only at the full counts: kicks >= 20, positioning steps >= 50).
+#include "sim/walk_runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace legkit;
+using namespace legkit::sim;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double walk_speed = 0.15;  // m/s toward the ball (assumed: well inside the walk's range)
+
+struct Stats {
+  std::vector<double> v;
+  void add(double x) { v.push_back(x); }
+  [[nodiscard]] double mean() const {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / double(v.size());
+  }
+  [[nodiscard]] double max() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+  [[nodiscard]] double min() const { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+  [[nodiscard]] double median() const {
+    if (v.empty()) return 0.0;
+    std::vector<double> c = v;
+    std::sort(c.begin(), c.end());
+    return c[c.size() / 2];
+  }
+};
+
+// ---- kicks -------------------------------------------------------------------
+
+struct KickOutcome {
+  bool accepted = false, touched_kicking_foot = false, fell = false;
+  double t_accept = -1.0;
+  double travel_m = 0.0, forward_m = 0.0, direction_err_deg = 0.0, ball_speed = 0.0;
+  gait::KickStatus last_refusal = gait::KickStatus::too_far;
+};
+
+/// Walk toward a ball at a seeded place; kick (or, baseline, just walk on
+/// and stop at the same times as the kick run did: t_accept).
+KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(0.30, 0.60), uy(-0.03, 0.03), side(0.0, 1.0);
+  const double foot_y = side(rng) < 0.5 ? 0.05 : -0.05;  // in front of the left or the right foot
+  BallParams ball;
+  ball.p_World_xy = Eigen::Vector2d(ux(rng), foot_y + uy(rng));
+  struct State {
+    bool accepted = false;
+    double t_accept = -1.0;
+    Side foot = Side::left;
+    gait::KickStatus last = gait::KickStatus::too_far;
+    bool requested = false;
+  };
+  auto st = std::make_shared<State>();
+  if (!kick && t_accept > 0.0) {
+    st->accepted = true;
+    st->t_accept = t_accept;
+  }
+  WalkSetup setup;
+  setup.ball = ball;
+  setup.duration_s = 9.0;
+  setup.behaviour = [st, kick](WalkControl& w) {
+    if (w.state == gait::WalkerState::standing && w.steps == 0) w.start = true;
+    w.command = WalkCommand<double>(walk_speed, 0.0, 0.0);
+    if (kick && !st->accepted && w.state == gait::WalkerState::walking && w.ball_torso)
+      w.kick = gait::KickRequest<double>{w.ball_torso->x(), w.ball_torso->y(), gait::KickFoot::nearer};
+    if (st->accepted && w.time_s > st->t_accept + 2.0) w.stop = true;
+    if (st->accepted && w.time_s > st->t_accept + 3.5) w.end_run = true;
+  };
+  // The walker answers after the call (WalkControl::kick_result): read it on the next one.
+  const Behaviour inner = setup.behaviour;
+  setup.behaviour = [st, inner](WalkControl& w) {
+    if (st->requested && !st->accepted) {  // the previous call's request was answered into kick_result
+      st->last = w.kick_result.status;
+      if (w.kick_result.accepted()) {
+        st->accepted = true;
+        st->t_accept = w.time_s;
+        st->foot = w.kick_result.foot;
+      }
+    }
+    inner(w);
+    st->requested = w.kick.has_value();
+  };
+  const WalkResult r = run_walk(setup);
+  KickOutcome o;
+  o.accepted = kick && st->accepted;
+  o.t_accept = st->t_accept;
+  o.last_refusal = st->last;
+  o.fell = r.fell;
+  const Eigen::Vector2d d = (r.ball_end - r.ball_start).head<2>();
+  o.travel_m = d.norm();
+  o.forward_m = d.x();
+  o.direction_err_deg = d.norm() > 0.01 ? std::atan2(d.y(), d.x()) * 180.0 / pi : 0.0;
+  o.ball_speed = r.ball_max_speed_m_s;
+  const std::size_t k = st->foot == Side::left ? 0 : 1;
+  o.touched_kicking_foot = st->accepted && r.ball_foot_frames[k] > 0;
+  return o;
+}
+
+// ---- positioning steps ---------------------------------------------------------
+
+struct PositioningOutcome {
+  bool served = false, standing = false, fell = false;
+  double pos_err_m = 0.0, yaw_err_deg = 0.0, still_m = 0.0;
+};
+
+PositioningOutcome positioning_run(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  const gait::FootstepParams<double> fp{};
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double sg = u(rng) < 0.5 ? 1.0 : -1.0;  // left or right, by the side of y
+  const Eigen::Vector3d target(-fp.max_backward_m + u(rng) * (fp.max_forward_m + fp.max_backward_m),
+                               sg * (0.002 + u(rng) * (fp.max_outward_m - 0.002)), sg * u(rng) * fp.max_turn_rad);
+  auto sent = std::make_shared<bool>(false);
+  WalkSetup setup;
+  setup.duration_s = 4.5;
+  setup.keep_log = true;
+  setup.behaviour = [sent, target](WalkControl& w) {
+    if (!*sent) w.positioning = target;
+    *sent = true;
+  };
+  const WalkResult r = run_walk(setup);
+  PositioningOutcome o;
+  o.fell = r.fell;
+  for (const StepRecord& s : r.step_log)
+    if (s.source == gait::StepSource::positioning) {
+      o.served = true;
+      o.pos_err_m = std::hypot(s.placed.x_m - s.planned.x_m, s.placed.y_m - s.planned.y_m);
+      o.yaw_err_deg = std::abs(s.placed.yaw_rad - s.planned.yaw_rad) * 180.0 / pi;
+    }
+  o.standing = !r.log.empty() && r.log.back().state == gait::WalkerState::standing;
+  // Standing still: the torso's travel over the last 0.5 s.
+  if (!r.log.empty()) {
+    const double t_end = r.log.back().t;
+    for (const WalkLogRow& row : r.log)
+      if (row.t >= t_end - 0.5) {
+        o.still_m = (r.log.back().torso.head<2>() - row.torso.head<2>()).norm();
+        break;
+      }
+  }
+  return o;
+}
+
+// ---- a footstep path around a post and back -------------------------------------
+
+/// The plan: 0.5 m straight, a left U-turn around a post 0.25 m to the
+/// robot's left of the path's end, straight back (footstep.hpp's placements).
+std::vector<gait::Footstep<double>> post_path() {
+  std::vector<gait::Footstep<double>> p;
+  const double step = 0.05;
+  for (int k = 0; k < 10; ++k) p.push_back({k % 2 ? Side::right : Side::left, step, 0.0, 0.0});
+  // U-turn: 12 pairs; the left (leading) foot opens by yaw, the right closes.
+  const int pairs = 12;
+  const double yaw = pi / pairs;
+  for (int k = 0; k < pairs; ++k) {
+    p.push_back({Side::left, 0.04, 0.0, yaw});
+    p.push_back({Side::right, 0.04, 0.0, 0.0});
+  }
+  for (int k = 0; k < 10; ++k) p.push_back({k % 2 ? Side::right : Side::left, step, 0.0, 0.0});
+  return p;
+}
+
+struct PathOutcome {
+  bool fell = false, completed = false;
+  int planned = 0, events = 0, duplicate_or_missing = 0;
+  double err_mean_m = 0.0, err_max_m = 0.0, yaw_err_max_deg = 0.0, end_from_start_m = 0.0, end_yaw_deg = 0.0;
+};
+
+PathOutcome path_run(std::uint32_t seed, bool perturbed) {
+  const std::vector<gait::Footstep<double>> plan = post_path();
+  auto next = std::make_shared<std::size_t>(0);
+  WalkSetup setup;
+  setup.duration_s = 40.0;
+  setup.perturb.enabled = perturbed;
+  setup.perturb.seed = seed;
+  setup.perturb.yaw_deg = 0.0;
+  setup.behaviour = [next, plan](WalkControl& w) {
+    // A planner keeping three steps ahead of the walker.
+    while (*next < plan.size() && w.footsteps_queued + w.footsteps.size() < 3) w.footsteps.push_back(plan[(*next)++]);
+    if (*next == plan.size() && w.footsteps_queued == 0 && w.footsteps.empty() && w.state == gait::WalkerState::standing &&
+        w.steps > 0)
+      w.end_run = true;
+  };
+  const WalkResult r = run_walk(setup);
+  PathOutcome o;
+  o.fell = r.fell;
+  o.planned = int(plan.size());
+  std::vector<int> seen(plan.size() + 1, 0);
+  Stats e;
+  std::uint32_t first = 0;
+  for (const StepRecord& s : r.step_log) {
+    if (s.source != gait::StepSource::footstep) continue;
+    if (first == 0) first = s.footstep_id;
+    ++o.events;
+    const std::size_t i = s.footstep_id - first;
+    if (i < seen.size()) ++seen[i];
+    e.add(std::hypot(s.placed.x_m - s.planned.x_m, s.placed.y_m - s.planned.y_m));
+    o.yaw_err_max_deg = std::max(o.yaw_err_max_deg, std::abs(s.placed.yaw_rad - s.planned.yaw_rad) * 180.0 / pi);
+  }
+  for (std::size_t i = 0; i < plan.size(); ++i) o.duplicate_or_missing += seen[i] == 1 ? 0 : 1;
+  o.completed = o.events == o.planned && o.duplicate_or_missing == 0;
+  o.err_mean_m = e.mean();
+  o.err_max_m = e.max();
+  o.end_from_start_m = (r.p_end - r.p_start).head<2>().norm();
+  o.end_yaw_deg = std::remainder(r.yaw_end - r.yaw_start, 2.0 * pi) * 180.0 / pi;
+  return o;
+}
+
+void replace_block(const std::string& file, const std::string& text) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string doc = ss.str();
+  const std::string open = "<!-- motion_experiments:begin -->", close = "<!-- motion_experiments:end -->";
+  const std::size_t a = doc.find(open), b = doc.find(close);
+  if (!in || a == std::string::npos || b == std::string::npos || b < a) {
+    std::fprintf(stderr, "motion_experiments: no %s ... %s block in %s\n", open.c_str(), close.c_str(), file.c_str());
+    return;
+  }
+  doc.replace(a + open.size(), b - a - open.size(), "\n" + text);
+  std::ofstream(file) << doc;
+  std::printf("README block rewritten in %s\n", file.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int kicks = 20, positionings = 50;
+  std::string readme;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
+      kicks = positionings = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
+      readme = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: %s [--runs N] [--readme FILE]\n", argv[0]);
+      return 2;
+    }
+  }
+  std::ostringstream md;
+  char buf[512];
+  const std::string cmd = "`build/release/examples/mujoco/motion_experiments --readme README.md`";
+
+  // Kicks vs walking into the ball, same seeds.
+  int accepted = 0, touched = 0, falls_k = 0, falls_w = 0;
+  Stats travel_k, travel_w, fwd_k, fwd_w, dir_k, speed_k, speed_w;
+  for (int i = 0; i < kicks; ++i) {
+    const std::uint32_t seed = 100 + std::uint32_t(i);
+    const KickOutcome k = kick_run(seed, true), w = kick_run(seed, false, k.t_accept);
+    accepted += k.accepted;
+    touched += k.touched_kicking_foot;
+    falls_k += k.fell;
+    falls_w += w.fell;
+    travel_k.add(k.travel_m);
+    travel_w.add(w.travel_m);
+    fwd_k.add(k.forward_m);
+    fwd_w.add(w.forward_m);
+    if (k.travel_m > 0.01) dir_k.add(std::abs(k.direction_err_deg));
+    speed_k.add(k.ball_speed);
+    speed_w.add(w.ball_speed);
+    std::printf("kick seed %u: accepted %d (last %s) touched %d fell %d travel %.3f fwd %.3f dir %.1f deg | walk-in travel %.3f fell %d\n",
+                seed, k.accepted, gait::to_string(k.last_refusal), k.touched_kicking_foot, k.fell, k.travel_m, k.forward_m,
+                k.direction_err_deg, w.travel_m, w.fell);
+    std::fflush(stdout);
+  }
+  md << "Kicks from walking (" << kicks << " runs, seeds 100–" << 100 + kicks - 1
+     << "; ball 0.30–0.60 m ahead, ±3 cm about a foot's line; the robot walks at " << walk_speed
+     << " m/s and asks for a kick every behaviour tick until it is accepted, stops 2 s later), against walking into the same ball (the same command, stopped at the same time):\n\n";
+  md << "| | kick | walking into it |\n|---|---|---|\n";
+  std::snprintf(buf, sizeof buf, "| accepted / touched by the kicking foot | %d / %d of %d | – |\n", accepted, touched, kicks);
+  md << buf;
+  std::snprintf(buf, sizeof buf, "| ball travel, median (min–max), m | %.2f (%.2f–%.2f) | %.2f (%.2f–%.2f) |\n",
+                travel_k.median(), travel_k.min(), travel_k.max(), travel_w.median(), travel_w.min(), travel_w.max());
+  md << buf;
+  std::snprintf(buf, sizeof buf, "| ball forward travel, mean, m | %.2f | %.2f |\n", fwd_k.mean(), fwd_w.mean());
+  md << buf;
+  std::snprintf(buf, sizeof buf, "| direction error, mean \\|°\\| (max) | %.1f (%.1f) | – |\n", dir_k.mean(), dir_k.max());
+  md << buf;
+  std::snprintf(buf, sizeof buf, "| ball's top speed, mean, m/s | %.2f | %.2f |\n", speed_k.mean(), speed_w.mean());
+  md << buf;
+  std::snprintf(buf, sizeof buf, "| falls | %d | %d |\n\n", falls_k, falls_w);
+  md << buf;
+
+  // Positioning steps.
+  int served = 0, standing = 0, falls_p = 0;
+  Stats pos_err, yaw_err, still;
+  for (int i = 0; i < positionings; ++i) {
+    const std::uint32_t seed = 500 + std::uint32_t(i);
+    const PositioningOutcome p = positioning_run(seed);
+    served += p.served;
+    standing += p.standing;
+    falls_p += p.fell;
+    if (p.served) {
+      pos_err.add(p.pos_err_m);
+      yaw_err.add(p.yaw_err_deg);
+    }
+    still.add(p.still_m);
+    std::printf("positioning seed %u: served %d standing %d fell %d err %.4f m %.2f deg still %.4f\n", seed, p.served,
+                p.standing, p.fell, p.pos_err_m, p.yaw_err_deg, p.still_m);
+    std::fflush(stdout);
+  }
+  md << "Positioning steps from standing (" << positionings << " runs, seeds 500–" << 500 + positionings - 1
+     << "; x, y, yaw uniform inside the reach of `FootstepParams`): placement error of the swing foot relative to the "
+        "support foot (ground truth at the step's event), then standing:\n\n";
+  md << "| served | position error, mean / max, mm | yaw error, mean / max, ° | standing at the end | torso travel in the last 0.5 s, max, mm | falls |\n|---|---|---|---|---|---|\n";
+  std::snprintf(buf, sizeof buf, "| %d of %d | %.1f / %.1f | %.2f / %.2f | %d | %.1f | %d |\n\n", served, positionings,
+                1e3 * pos_err.mean(), 1e3 * pos_err.max(), yaw_err.mean(), yaw_err.max(), standing, 1e3 * still.max(),
+                falls_p);
+  md << buf;
+
+  // The footstep path.
+  md << "A footstep path (" << post_path().size()
+     << " steps: 0.5 m out, a U-turn around a post, back; a planner keeps three steps queued), nominal and with seeded "
+        "servo-zero and friction perturbations (seeds 1–4):\n\n";
+  md << "| run | events / planned | each step once | placement error, mean / max, mm | yaw error max, ° | end: from start, m / yaw, ° | fall |\n|---|---|---|---|---|---|---|\n";
+  for (int i = 0; i < 5; ++i) {
+    const PathOutcome p = path_run(std::uint32_t(i), i > 0);
+    std::snprintf(buf, sizeof buf, "| %s | %d / %d | %s | %.1f / %.1f | %.1f | %.2f / %.0f | %s |\n",
+                  i == 0 ? "nominal" : ("seed " + std::to_string(i)).c_str(), p.events, p.planned,
+                  p.duplicate_or_missing == 0 ? "yes" : "no", 1e3 * p.err_mean_m, 1e3 * p.err_max_m, p.yaw_err_max_deg,
+                  p.end_from_start_m, p.end_yaw_deg, p.fell ? "yes" : "no");
+    md << buf;
+    std::printf("path %d: %s", i, buf);
+    std::fflush(stdout);
+  }
+  md << "\nRegenerate: " << cmd << " (about 10 minutes on one core).\n";
+  std::printf("\n%s", md.str().c_str());
+  if (!readme.empty()) {
+    if (kicks >= 20 && positionings >= 50)
+      replace_block(readme, md.str());
+    else
+      std::fprintf(stderr, "motion_experiments: --readme needs the full counts (20 kicks, 50 positioning steps)\n");
+  }
+  return 0;
+}
