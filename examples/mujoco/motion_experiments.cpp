@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
     std::printf("path %d: %s", i, buf);
     std::fflush(stdout);
   }
-  md << "\nRegenerate: " << cmd << " (about 10 minutes on one core).\n";
+  md << "\nRegenerate: " << cmd << " (about 1.5 minutes on one core).\n";
   std::printf("\n%s", md.str().c_str());
   if (!readme.empty()) {
     if (kicks >= 20 && positionings >= 50)
