@@ -350,3 +350,87 @@ TEST_CASE_TEMPLATE("kick: two exact steps, the kicking foot meets the ball near 
     CHECK(std::abs(ball_mid - foot_mid - wp.kick.contact_x_m) < contact_tol);
   }
 }
+
+TEST_CASE_TEMPLATE("ortho-dribbling: staggered, narrowed feet, the lean over the front foot, lower speeds", S, float,
+                   double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  DribbleParams<S> dp;
+  auto plain = make<S>(), drib = make<S>();
+  const WalkCommand<S> fast(S(0.3), S(0.3), S(1.0));  // beyond the dribbling limits
+  for (auto* w : {&plain, &drib}) {
+    w->set_command(fast);
+    w->start();
+  }
+  REQUIRE(drib.dribble(dp) == DribbleStatus::ok);
+  CHECK(drib.dribbling());
+  int checked = 0;
+  for (int k = 0; k < 800; ++k) {
+    const auto a = plain.update(upright<S>(frame_s * k)), b = drib.update(upright<S>(frame_s * k));
+    REQUIRE(inside<S, fumanoid::BODY_DOF>(b.q, robot.lower(), robot.upper()));
+    if (b.state != WalkerState::walking || k < 400) continue;
+    // The plan: inside the dribbling speeds.
+    CHECK(std::abs(b.plan.length_m) <= dp.max_vx / S(4) + tol<S>());
+    CHECK(std::abs(b.plan.width_m) <= dp.max_vy / S(4) + tol<S>());
+    CHECK(std::abs(b.plan.turn_rad) <= dp.max_turn / S(4) + tol<S>());
+    // The lean settled: the torso shift differs from the plain walker's by lean_fraction of the stagger.
+    CHECK(std::abs((b.torso_shift_m.x() - a.torso_shift_m.x()) - dp.lean_fraction * dp.stagger_m) < S(1e-3));
+    ++checked;
+  }
+  CHECK(checked > 100);
+  // Same plan on both for the feet comparison: a slow straight walk, then compare the feet at a boundary.
+  auto p2 = make<S>(), d2 = make<S>();
+  for (auto* w : {&p2, &d2}) {
+    w->set_command({S(0.02), S(0), S(0)});
+    w->start();
+  }
+  d2.dribble(dp);
+  int boundaries = 0;
+  for (int k = 0; k < 800; ++k) {
+    const auto a = p2.update(upright<S>(frame_s * k)), b = d2.update(upright<S>(frame_s * k));
+    bool boundary = false;
+    for (std::size_t e = 0; e < b.n_events; ++e) boundary = boundary || b.events[e].kind == WalkerEventKind::step_completed;
+    if (!boundary || k < 400) continue;
+    ++boundaries;
+    const std::size_t fr = dp.front == Side::left ? 0 : 1, bk = 1 - fr;
+    // Front foot ahead by the stagger, the back one behind (relative to the plain walker's feet, same lean-free frame).
+    const S lean = b.torso_shift_m.x() - a.torso_shift_m.x();
+    CHECK(std::abs((b.feet[fr].p_TorsoSole.x() - a.feet[fr].p_TorsoSole.x()) - (dp.stagger_m - lean)) < S(1e-3));
+    CHECK(std::abs((b.feet[bk].p_TorsoSole.x() - a.feet[bk].p_TorsoSole.x()) - (-dp.stagger_m - lean)) < S(1e-3));
+    // Narrower by 2 · narrow_m: the smaller spread angle.
+    const S wa = a.feet[0].p_TorsoSole.y() - a.feet[1].p_TorsoSole.y(), wb = b.feet[0].p_TorsoSole.y() - b.feet[1].p_TorsoSole.y();
+    CHECK(std::abs((wa - wb) - S(2) * dp.narrow_m) < S(1e-3));
+  }
+  CHECK(boundaries > 5);
+  // Off again: the feet go back to the plain walker's places.
+  d2.stop_dribble();
+  Vec<S, fumanoid::BODY_DOF> qa, qb;
+  for (int k = 800; k < 1200; ++k) {
+    qa = p2.update(upright<S>(frame_s * k)).q;
+    qb = d2.update(upright<S>(frame_s * k)).q;
+  }
+  CHECK((qa - qb).norm() < S(1e-3));
+}
+
+TEST_CASE_TEMPLATE("ortho-dribbling: bad parameters and a fall are refused", S, float, double) {
+  auto w = make<S>();
+  DribbleParams<S> bad;
+  bad.stagger_m = std::numeric_limits<S>::quiet_NaN();
+  CHECK(w.dribble(bad) == DribbleStatus::invalid_config);
+  bad = {};
+  bad.lean_fraction = S(2);
+  CHECK(w.dribble(bad) == DribbleStatus::invalid_config);
+  CHECK_FALSE(w.dribbling());
+  w.set_command({S(0.1), S(0), S(0)});
+  w.start();
+  for (int k = 0; k < 300; ++k) {
+    SensorReadings<S> s = upright<S>(0.01 * k);
+    if (k >= 150) {
+      const S pitch = std::min(S(1.4), S(3) * S(0.01 * (k - 150)));
+      s.imu.gyro_rad_s = Vec3<S>(S(0), pitch < S(1.4) ? S(3) : S(0), S(0));
+      s.imu.accel_m_s2 = Vec3<S>(-std::sin(pitch), S(0), std::cos(pitch)) * gravity_v<S>;
+    }
+    w.update(s);
+  }
+  REQUIRE(w.state() == WalkerState::fallen);
+  CHECK(w.dribble(DribbleParams<S>{}) == DribbleStatus::fallen);
+}

@@ -89,7 +89,7 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame", S, float, double) {
 }
 
 namespace {
-/// Footsteps, a positioning step and kicks (thesis §7) between frames.
+/// Footsteps, a positioning step, kicks and ortho-dribbling (thesis §7) between frames.
 template <class W> double motion_frames(W& w, Listener& l) {
   using S = typename W::Scalar;
   static_assert(noexcept(w.push_footstep(std::declval<const gait::Footstep<S>&>())));
@@ -108,6 +108,9 @@ template <class W> double motion_frames(W& w, Listener& l) {
     if (k == 900) w.start();
     if (k > 1300 && k < 1600) sink += double(w.kick({S(0.02) * S(k % 20), S(0.05), gait::KickFoot::nearer}).status);
     if (k == 2000) sink += double(w.positioning_step(S(0.04), S(-0.02), S(-0.1)).status);
+    if (k == 2400) sink += double(w.dribble(gait::DribbleParams<S>{}));
+    if (k == 2400) w.start();
+    if (k == 2800) w.stop_dribble();
     const auto f = w.update(s);
     sink += static_cast<double>(f.q.sum());
   }
@@ -115,7 +118,7 @@ template <class W> double motion_frames(W& w, Listener& l) {
 }
 }  // namespace
 
-TEST_CASE_TEMPLATE("no heap allocation with footsteps, kicks and positioning steps", S, float, double) {
+TEST_CASE_TEMPLATE("no heap allocation with footsteps, kicks, positioning steps and dribbling", S, float, double) {
   const fumanoid::WalkAdaptor<S> fu;
   gait::Walker<fumanoid::WalkAdaptor<S>> a(fu);
   Listener la;

@@ -66,6 +66,7 @@
 // gait
 #include "legkit/gait/attitude.hpp"
 #include "legkit/gait/contact_sensing.hpp"
+#include "legkit/gait/dribble.hpp"
 #include "legkit/gait/events.hpp"
 #include "legkit/gait/footstep.hpp"
 #include "legkit/gait/height.hpp"

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "legkit/filter/command_filter.hpp"
+#include "legkit/gait/dribble.hpp"
 #include "legkit/gait/walker_params.hpp"
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/walker_policies.hpp"
@@ -167,6 +168,21 @@ class Walker {
     return k;
   }
 
+  /// Ortho-dribbling (thesis §7, dribble.hpp): from now on the feet move to
+  /// their staggered, narrowed places while they swing, the torso leans over
+  /// the front foot, and the commands are limited to the dribbling speeds
+  /// (from the next step). Calling it again changes the parameters.
+  DribbleStatus dribble(const DribbleParams<Scalar>& p) noexcept {
+    if (state_ == WalkerState::fallen) return DribbleStatus::fallen;
+    if (!p.valid()) return DribbleStatus::invalid_config;
+    dribble_ = p;
+    dribbling_ = true;
+    return DribbleStatus::ok;
+  }
+  /// Back to the normal stance: the offsets blend out over the next swings.
+  void stop_dribble() noexcept { dribbling_ = false; }
+  [[nodiscard]] bool dribbling() const noexcept { return dribbling_; }
+
   /// Drops every queued step and leaves footstep mode (the command walks again).
   void clear_footsteps() noexcept {
     queue_.clear();
@@ -235,6 +251,9 @@ class Walker {
     placement_ = {};
     footstep_id_ = 0;
     next_id_ = 1;
+    dribbling_ = false;
+    dribble_offset_ = {};
+    lean_ = Scalar(0);
   }
 
   EventListeners<Scalar, Listeners>& listeners() noexcept { return listeners_; }
@@ -394,9 +413,17 @@ class Walker {
     scale_ = Scalar(1);
     plan_.lift_m = params_.lift_m;
     if (serve_queue()) return;
-    const LimitedCommand<Scalar> lc = parts_.limiter.limit(parts_.filter.value());
+    LimitedCommand<Scalar> lc = parts_.limiter.limit(parts_.filter.value());
     report_limiter_ = lc.status;
     clipped_ = lc.clipped();
+    if (dribbling_) {  // the lower speed limits of ortho-dribbling
+      const Scalar lim[3] = {dribble_.max_vx, dribble_.max_vy, dribble_.max_turn};
+      for (int i = 0; i < 3; ++i) {
+        const Scalar c = legkit::detail::clamp(lc.command(i), -lim[i], lim[i]);
+        clipped_ = clipped_ || c != lc.command(i);
+        lc.command(i) = c;
+      }
+    }
     const StepPlan<Scalar> p = StepPlan<Scalar>::from_command(lc.command, params_.steps_per_s);
     plan_.length_m = p.length_m;
     plan_.width_m = p.width_m;
@@ -591,6 +618,26 @@ class Walker {
     return true;
   }
 
+  /// Ortho-dribbling's offsets: only the swing foot moves toward its place
+  /// (a foot on the ground does not slide), at most offset_rate_m_s; the lean
+  /// follows lean_fraction of the front foot's offset through a P controller.
+  void update_dribble(const Scalar& dt, bool walking) noexcept {
+    const DribbleParams<Scalar>& d = dribble_;
+    const Scalar front_x = dribble_offset_[index(d.front)].x;
+    const Scalar lean_target = dribbling_ ? d.lean_fraction * front_x : Scalar(0);
+    const Scalar a = std::min(Scalar(1), d.lean_gain_per_s * dt);
+    lean_ += a * (lean_target - lean_);
+    if (!walking) return;
+    const Side sw = clock_.swing_side();
+    const Scalar in = sw == Side::left ? Scalar(-1) : Scalar(1);  // inward: −y for the left foot
+    const Scalar tx = dribbling_ ? (sw == d.front ? d.stagger_m : -d.stagger_m) : Scalar(0);
+    const Scalar ty = dribbling_ ? in * d.narrow_m : Scalar(0);
+    const Scalar step = d.offset_rate_m_s * dt;
+    Offset& o = dribble_offset_[index(sw)];
+    o.x += legkit::detail::clamp(tx - o.x, -step, step);
+    o.y += legkit::detail::clamp(ty - o.y, -step, step);
+  }
+
   static KickResult<Scalar> refuse(KickResult<Scalar> k, KickStatus s) noexcept {
     k.status = s;
     return k;
@@ -657,6 +704,8 @@ class Walker {
     }
     hold_step_ = so.hold_step;
     shift += so.torso_shift_m;
+    update_dribble(dt, walking);
+    shift.x() += lean_;
     f.torso_shift_m = shift;
     // Feet: neutral place + oscillators + lift + height, minus the torso's shift.
     Joints q = robot_.stance();
@@ -667,6 +716,8 @@ class Walker {
       ft.p_TorsoSole = (s == Side::left ? nl : nr);
       ft.p_TorsoSole.y() += out * params_.stance_widening_m;
       ft.p_TorsoSole.x() -= params_.torso_offset_x_m;
+      ft.p_TorsoSole.x() += dribble_offset_[k].x;
+      ft.p_TorsoSole.y() += dribble_offset_[k].y;
       if (walking) {
         const LegPhase<Scalar> p = clock_.leg(s);
         const Offset o = offset(p, u);
@@ -749,6 +800,10 @@ class Walker {
   StepSource source_ = StepSource::command;
   Footstep<Scalar> placement_{};
   std::uint32_t footstep_id_ = 0, next_id_ = 1;
+  bool dribbling_ = false;
+  DribbleParams<Scalar> dribble_{};
+  std::array<Offset, 2> dribble_offset_{};
+  Scalar lean_ = Scalar(0);
 };
 
 }  // namespace legkit::gait
