@@ -11,6 +11,8 @@
 // (only at the full counts: kicks >= 20, positioning steps >= 50).
 #include "sim/walk_runner.hpp"
 
+#include "legkit/robots/fumanoid_walk.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -228,6 +230,65 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed) {
   return o;
 }
 
+// ---- ortho-dribbling --------------------------------------------------------------
+
+struct DribbleOutcome {
+  bool fell = false, lost = false;
+  double ball_sideways_m = 0.0, ball_forward_m = 0.0, time_s = 0.0, speed_m_s = 0.0, robot_sideways_m = 0.0;
+};
+
+/// The robot walks left with the right foot in front; the ball starts
+/// against the right foot's inner edge, ahead of the left foot (seeded ±1 cm).
+/// The behaviour holds the ball's distance ahead with vx (a P controller on
+/// what it sees) and walks left at the dribbling speed.
+DribbleOutcome dribble_run(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  const fumanoid::WalkAdaptor<double> robot;
+  const fumanoid::LegDimensions<double> dims{};
+  gait::DribbleParams<double> dp;
+  dp.front = Side::right;
+  const double nx = robot.neutral_sole(Side::left).x(), r = 0.03;
+  // Between the back foot's toe (+ the ball's radius) and the front foot's toe.
+  const double x_lo = nx - dp.stagger_m + 0.5 * dims.foot_length + r, x_hi = nx + dp.stagger_m + 0.5 * dims.foot_length;
+  const double x_ball = 0.5 * (x_lo + x_hi);
+  const double y_inner = robot.neutral_sole(Side::right).y() + dp.narrow_m + 0.5 * dims.foot_width;
+  BallParams ball;
+  ball.p_World_xy = Eigen::Vector2d(x_ball + u(rng), y_inner + r + 0.005 + u(rng));
+  struct State {
+    bool lost = false;
+    double t_end = -1.0;
+  };
+  auto st = std::make_shared<State>();
+  WalkSetup setup;
+  setup.ball = ball;
+  setup.duration_s = 30.0;
+  setup.behaviour = [st, dp, x_ball, y_inner, r](WalkControl& w) {
+    if (w.state == gait::WalkerState::standing && w.steps == 0) {
+      w.start = true;
+      w.dribble = dp;
+    }
+    double vx = 0.0;
+    if (w.ball_torso) {
+      vx = std::clamp(2.0 * (w.ball_torso->x() - x_ball), -dp.max_vx, dp.max_vx);
+      // Lost: behind the back foot's toe, or between the legs (inside the front foot's edge).
+      if (w.ball_torso->x() < x_ball - 0.06 || w.ball_torso->y() < y_inner - r || w.ball_torso->norm() > 0.5) st->lost = true;
+    }
+    w.command = WalkCommand<double>(vx, dp.max_vy, 0.0);
+    if (st->lost) w.end_run = true;
+  };
+  const WalkResult res = run_walk(setup);
+  DribbleOutcome o;
+  o.fell = res.fell;
+  o.lost = st->lost;
+  o.ball_sideways_m = res.ball_end.y() - res.ball_start.y();
+  o.ball_forward_m = res.ball_end.x() - res.ball_start.x();
+  o.robot_sideways_m = res.p_end.y() - res.p_start.y();
+  o.time_s = (res.fell ? res.fall_time_s : res.end_time_s) - std::max(0.0, res.walk_start_s);
+  o.speed_m_s = o.time_s > 0.0 ? o.ball_sideways_m / o.time_s : 0.0;
+  return o;
+}
+
 void replace_block(const std::string& file, const std::string& text) {
   std::ifstream in(file);
   std::stringstream ss;
@@ -248,10 +309,13 @@ void replace_block(const std::string& file, const std::string& text) {
 
 int main(int argc, char** argv) {
   int kicks = 20, positionings = 50;
+  bool only_dribble = false;
   std::string readme;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       kicks = positionings = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--dribble") == 0) {
+      only_dribble = true;
     } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
       readme = argv[++i];
     } else {
@@ -263,6 +327,7 @@ int main(int argc, char** argv) {
   char buf[512];
   const std::string cmd = "`build/release/examples/mujoco/motion_experiments --readme README.md`";
 
+  if (only_dribble) kicks = positionings = 0;
   // Kicks vs walking into the ball, same seeds.
   int accepted = 0, touched = 0, falls_k = 0, falls_w = 0;
   Stats travel_k, travel_w, fwd_k, fwd_w, dir_k, speed_k, speed_w;
@@ -335,7 +400,7 @@ int main(int argc, char** argv) {
      << " steps: 0.5 m out, a U-turn around a post, back; a planner keeps three steps queued), nominal and with seeded "
         "servo-zero and friction perturbations (seeds 1–4):\n\n";
   md << "| run | events / planned | each step once | placement error, mean / max, mm | yaw error max, ° | end: from start, m / yaw, ° | fall |\n|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < (only_dribble ? 0 : 5); ++i) {
     const PathOutcome p = path_run(std::uint32_t(i), i > 0);
     std::snprintf(buf, sizeof buf, "| %s | %d / %d | %s | %.1f / %.1f | %.1f | %.2f / %.0f | %s |\n",
                   i == 0 ? "nominal" : ("seed " + std::to_string(i)).c_str(), p.events, p.planned,
@@ -343,6 +408,22 @@ int main(int argc, char** argv) {
                   p.end_from_start_m, p.end_yaw_deg, p.fell ? "yes" : "no");
     md << buf;
     std::printf("path %d: %s", i, buf);
+    std::fflush(stdout);
+  }
+  // Ortho-dribbling.
+  md << "\nOrtho-dribbling (5 runs, seeds 900–904; ball start ±1 cm; walking left at the dribbling limit "
+     << gait::DribbleParams<double>{}.max_vy << " m/s, right foot " << gait::DribbleParams<double>{}.stagger_m * 100
+     << " cm ahead, left one as far behind, stance 2 × " << gait::DribbleParams<double>{}.narrow_m * 1000
+     << " mm narrower; a run ends at 30 s, a fall, or the ball lost):\n\n";
+  md << "| seed | ball pushed sideways, m | ball forward, m | robot sideways, m | time, s | ball speed, cm/s | lost | fall |\n|---|---|---|---|---|---|---|---|\n";
+  for (int i = 0; i < 5; ++i) {
+    const std::uint32_t seed = 900 + std::uint32_t(i);
+    const DribbleOutcome d = dribble_run(seed);
+    std::snprintf(buf, sizeof buf, "| %u | %.2f | %.2f | %.2f | %.1f | %.1f | %s | %s |\n", seed, d.ball_sideways_m,
+                  d.ball_forward_m, d.robot_sideways_m, d.time_s, 100.0 * d.speed_m_s, d.lost ? "yes" : "no",
+                  d.fell ? "yes" : "no");
+    md << buf;
+    std::printf("dribble %s", buf);
     std::fflush(stdout);
   }
   md << "\nRegenerate: " << cmd << " (about 1.5 minutes on one core).\n";

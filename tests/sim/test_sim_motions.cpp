@@ -7,6 +7,9 @@
 
 #include "walk_runner.hpp"
 
+#include "legkit/robots/fumanoid_walk.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -142,4 +145,41 @@ TEST_CASE("a positioning step lands where it was sent; then the robot stands sti
   const Eigen::Vector3d end = r.log.back().torso;
   for (const WalkLogRow& row : r.log)
     if (row.t > r.log.back().t - 0.5) CHECK((row.torso - end).head<2>().norm() < 0.002);
+}
+
+TEST_CASE("ortho-dribbling pushes the ball sideways without losing it between the legs; no fall") {
+  gait::DribbleParams<double> dp;  // right foot in front, walking left
+  // The ball against the right foot's inner edge, between the toes of the back and the front foot.
+  const fumanoid::WalkAdaptor<double> robot;
+  const fumanoid::LegDimensions<double> dims{};
+  const double nx = robot.neutral_sole(Side::left).x(), radius = 0.03;
+  const double x_ball = nx + 0.5 * dims.foot_length + 0.5 * radius;
+  const double y_inner = robot.neutral_sole(Side::right).y() + dp.narrow_m + 0.5 * dims.foot_width;
+  BallParams ball;
+  ball.p_World_xy = Eigen::Vector2d(x_ball, y_inner + radius + 0.005);
+  auto lost = std::make_shared<bool>(false);
+  WalkSetup setup;
+  setup.ball = ball;
+  setup.duration_s = 10.0;
+  setup.behaviour = [lost, dp, x_ball, y_inner, radius](WalkControl& w) {
+    if (w.state == gait::WalkerState::standing && w.steps == 0) {
+      w.start = true;
+      w.dribble = dp;
+    }
+    double vx = 0.0;
+    if (w.ball_torso) {
+      vx = std::clamp(2.0 * (w.ball_torso->x() - x_ball), -dp.max_vx, dp.max_vx);
+      if (w.ball_torso->x() < x_ball - 0.06 || w.ball_torso->y() < y_inner - radius || w.ball_torso->norm() > 0.5) *lost = true;
+    }
+    w.command = WalkCommand<double>(vx, 0.1, 0.0);  // beyond the dribbling limit: the walker limits it
+  };
+  const WalkResult r = run_walk(setup);
+  CHECK_FALSE(r.fell);
+  CHECK_FALSE(*lost);
+  const double pushed = r.ball_end.y() - r.ball_start.y();
+  INFO("pushed " << pushed << " m sideways");
+  CHECK(pushed > 0.3);
+  // The lower speed limit: the robot never walks sideways faster than dp.max_vy.
+  CHECK((r.p_end.y() - r.p_start.y()) / (r.end_time_s - r.walk_start_s) <= dp.max_vy * 1.05);
+  CHECK(r.ball_foot_frames[1] > 0);  // the right (front) foot pushed it
 }

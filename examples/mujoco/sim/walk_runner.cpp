@@ -109,6 +109,8 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
       control.footsteps.clear();
       control.positioning.reset();
       control.kick.reset();
+      control.dribble.reset();
+      control.stop_dribble = false;
       control.ball_torso.reset();
       if (ball_body >= 0) {
         const Truth tr = sim.truth();
@@ -130,6 +132,22 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
         control.positioning_result.status = r.status;
         control.positioning_result.step = {r.step.swing, double(r.step.x_m), double(r.step.y_m), double(r.step.yaw_rad)};
       }
+      if (control.dribble) {
+        using S = typename Walker::Scalar;
+        const gait::DribbleParams<double>& d = *control.dribble;
+        gait::DribbleParams<S> p;
+        p.front = d.front;
+        p.stagger_m = S(d.stagger_m);
+        p.narrow_m = S(d.narrow_m);
+        p.lean_fraction = S(d.lean_fraction);
+        p.lean_gain_per_s = S(d.lean_gain_per_s);
+        p.offset_rate_m_s = S(d.offset_rate_m_s);
+        p.max_vx = S(d.max_vx);
+        p.max_vy = S(d.max_vy);
+        p.max_turn = S(d.max_turn);
+        control.dribble_status = walker.dribble(p);
+      }
+      if (control.stop_dribble) walker.stop_dribble();
       if (control.kick) {
         using S = typename Walker::Scalar;
         const auto r = walker.kick({S(control.kick->ball_x_m), S(control.kick->ball_y_m), control.kick->foot});

@@ -9,6 +9,7 @@
 #include "recorder.hpp"
 #include "world.hpp"
 
+#include "legkit/gait/dribble.hpp"
 #include "legkit/gait/walker_params.hpp"
 
 #include <Eigen/Core>
@@ -59,10 +60,13 @@ struct WalkControl {
   std::vector<gait::Footstep<double>> footsteps{};   ///< set: pushed in order (push_footstep)
   std::optional<Eigen::Vector3d> positioning{};      ///< set: positioning_step(x, y, yaw)
   std::optional<gait::KickRequest<double>> kick{};   ///< set: kick(request)
+  std::optional<gait::DribbleParams<double>> dribble{};  ///< set: dribble(params)
+  bool stop_dribble = false;                             ///< set: stop_dribble()
   // The answers to this call's requests.
   std::vector<gait::FootstepStatus> footstep_status{};
   gait::PositioningResult<double> positioning_result{};
   gait::KickResult<double> kick_result{};
+  gait::DribbleStatus dribble_status = gait::DribbleStatus::ok;
 };
 using Behaviour = std::function<void(WalkControl&)>;
 
