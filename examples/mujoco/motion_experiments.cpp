@@ -426,7 +426,7 @@ int main(int argc, char** argv) {
     std::printf("dribble %s", buf);
     std::fflush(stdout);
   }
-  md << "\nRegenerate: " << cmd << " (about 1.5 minutes on one core).\n";
+  md << "\nRegenerate: " << cmd << " (about 3 minutes on one core).\n";
   std::printf("\n%s", md.str().c_str());
   if (!readme.empty()) {
     if (kicks >= 20 && positionings >= 50)
