@@ -67,8 +67,11 @@
 // gait
 #include "legkit/gait/attitude.hpp"
 #include "legkit/gait/contact_sensing.hpp"
+#include "legkit/gait/dribble.hpp"
 #include "legkit/gait/events.hpp"
+#include "legkit/gait/footstep.hpp"
 #include "legkit/gait/height.hpp"
+#include "legkit/gait/kick.hpp"
 #include "legkit/gait/lateral.hpp"
 #include "legkit/gait/lift.hpp"
 #include "legkit/gait/odometry.hpp"
