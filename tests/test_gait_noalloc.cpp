@@ -23,6 +23,13 @@ std::atomic<long> g_eigen_mallocs{0};
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
+#include "legkit/stabilize/ankle_strategy.hpp"
+#include "legkit/stabilize/arm_swing.hpp"
+#include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/stabilizer_sum.hpp"
+#include "legkit/stabilize/tilt_reduction.hpp"
+#include "legkit/stabilize/v_foot_placement.hpp"
 
 #include <doctest/doctest.h>
 
@@ -41,6 +48,13 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 using namespace legkit;
 
 namespace {
+/// Every stabiliser of legkit/stabilize/ in the walker's slot.
+template <class S> struct AllStabilizers : gait::DefaultPolicies<S> {
+  using Stabilizer = stabilize::StabilizerSum<stabilize::AnkleStrategy<S>, stabilize::HipStrategy<S>,
+                                              stabilize::TiltReduction<S>, stabilize::ArmSwing<S>,
+                                              stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>>;
+};
+
 struct Listener {
   int n = 0;
   void on_event(const gait::WalkerEvent<float>&) noexcept { ++n; }
@@ -86,6 +100,20 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame", S, float, double) {
   CHECK(std::isfinite(sink));
   CHECK(la.n > 50);  // the frames really walked and delivered events
   CHECK(lb.n > 50);
+}
+
+TEST_CASE_TEMPLATE("no heap allocation in a walker frame with every stabiliser", S, float, double) {
+  const fumanoid::WalkAdaptor<S> fu;
+  gait::Walker<fumanoid::WalkAdaptor<S>, AllStabilizers<S>> a(fu);
+  Listener la;
+  const long new_before = g_new_calls.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  const double sink = frames(a, la);
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(g_new_calls.load() - new_before == 0);
+  CHECK(g_eigen_mallocs.load() == 0);
+  CHECK(std::isfinite(sink));
+  CHECK(la.n > 50);
 }
 
 TEST_CASE("the witnesses work: a dynamic Eigen matrix and a std::vector are counted") {

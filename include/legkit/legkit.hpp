@@ -82,6 +82,17 @@
 #include "legkit/gait/walker_robot.hpp"
 #include "legkit/gait/weight_shift.hpp"
 
+// stabilize
+#include "legkit/stabilize/ankle_strategy.hpp"
+#include "legkit/stabilize/arm_swing.hpp"
+#include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/stabilizer_status.hpp"
+#include "legkit/stabilize/stabilizer_sum.hpp"
+#include "legkit/stabilize/support_foot_load.hpp"
+#include "legkit/stabilize/tilt_reduction.hpp"
+#include "legkit/stabilize/v_foot_placement.hpp"
+
 // robots
 #include "legkit/robots/fumanoid.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"

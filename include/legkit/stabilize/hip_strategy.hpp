@@ -1,0 +1,90 @@
+// Hip strategy (thesis §6.5.3): where the ankle strategy's PD output passes
+// its threshold, the support leg's HIP_ROLL moves too, opposite to the ankle,
+// hip : ankle = 4 : 1, lifting the swing leg outward; the walker is asked to
+// hold the next step until the strategy has let go (step synchronisation).
+#pragma once
+
+#include "legkit/stabilize/ankle_strategy.hpp"
+
+namespace legkit::stabilize {
+
+template <class Scalar_> struct HipStrategyParams {
+  SupportLoadParams<Scalar_> load{};
+  LoadPdParams<Scalar_> pd{};  ///< the same PD as the ankle strategy's (use the same values)
+  /// Where the ankle strategy stops, rad (its AnkleStrategyParams::threshold_rad).
+  Scalar_ threshold_rad = Scalar_(0.1);
+  /// Hip angle per ankle angle beyond the threshold (thesis §6.5.3: 4 : 1).
+  Scalar_ ratio = Scalar_(4);
+  /// Largest hip roll correction, rad (assumed: 0.4 rad, inside the FUmanoid's hip roll range).
+  Scalar_ max_hip_rad = Scalar_(0.4);
+  /// Hold the next step while the hip is deflected (thesis §6.5.3: with step
+  /// synchronisation the next step waits until the lifted foot is down again).
+  bool hold_step = true;
+
+  [[nodiscard]] ConfigCheck check() const noexcept {
+    ConfigCheck r = load.check();
+    if (r.ok()) r = pd.check();
+    if (!r.ok()) return r;
+    legkit::detail::ConfigChecker c;
+    c.bounded(threshold_rad, 1.0, "threshold_rad")
+        .require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad")
+        .bounded(ratio, 100.0, "ratio")
+        .require(ratio >= Scalar_(0), ConfigError::negative, "ratio")
+        .bounded(max_hip_rad, 1.5, "max_hip_rad")
+        .require(max_hip_rad >= Scalar_(0), ConfigError::negative, "max_hip_rad");
+    return c.result();
+  }
+};
+
+/// Adds to the support leg's hip_roll_rad: clamp(ratio·(u − clamp(u, ±threshold)), ±max_hip_rad),
+/// the opposite sign of the ankle's −clamp(u, ±threshold) (u: the PD of d / Σp,
+/// see AnkleStrategy); sets hold_step while that is not 0. Neutral in the same
+/// cases as AnkleStrategy, with the same status values.
+template <class Scalar_> class HipStrategy {
+ public:
+  using Scalar = Scalar_;
+  using Params = HipStrategyParams<Scalar_>;
+  HipStrategy() noexcept = default;
+  explicit HipStrategy(const Params& p) noexcept : params_(p), config_(p.check()) {}
+
+  void update(const gait::StabilizerInput<Scalar>& in, gait::StabilizerOutput<Scalar>& out) noexcept {
+    if (!config_.ok()) {
+      status_ = StabilizerStatus::invalid_config;
+      return;
+    }
+    if (!stabilising_state(in.state)) {
+      pd_.reset();
+      status_ = StabilizerStatus::inactive;
+      return;
+    }
+    const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
+    if (!load.ok() || !std::isfinite(in.dt_s)) {
+      pd_.reset();
+      status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
+      return;
+    }
+    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.dt_s);
+    const Scalar excess = u - std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
+    const Scalar hip = std::clamp(params_.ratio * excess, -params_.max_hip_rad, params_.max_hip_rad);
+    out.leg[side_index(load.side)].hip_roll_rad += hip;
+    if (hip != Scalar(0) && params_.hold_step) out.hold_step = true;
+    status_ = StabilizerStatus::ok;
+  }
+  void reset() noexcept {
+    pd_.reset();
+    status_ = StabilizerStatus::inactive;
+  }
+  [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
+  [[nodiscard]] ConfigCheck config() const noexcept { return config_; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+
+ private:
+  Params params_{};
+  ConfigCheck config_ = Params{}.check();
+  detail::LoadPd<Scalar> pd_{};
+  StabilizerStatus status_ = StabilizerStatus::inactive;
+};
+
+static_assert(gait::Stabilizer<HipStrategy<double>>);
+
+}  // namespace legkit::stabilize

@@ -1,0 +1,338 @@
+// The stabilisers of legkit/stabilize/ (thesis §6.5 and the capture-point
+// extension) as properties: the correcting direction for a load on either
+// foot edge, saturation at their limits, zero output on zero error, neutral
+// output and a reason for NaN/inf sensors, dead cells and bad parameters,
+// and the sum of several equal to the sum of their outputs.
+#include "legkit/stabilize/ankle_strategy.hpp"
+#include "legkit/stabilize/arm_swing.hpp"
+#include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/stabilizer_sum.hpp"
+#include "legkit/stabilize/tilt_reduction.hpp"
+#include "legkit/stabilize/v_foot_placement.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+using namespace legkit;
+using namespace legkit::stabilize;
+
+namespace {
+
+template <class S> struct Tol;
+template <> struct Tol<float> { static constexpr float v = 1e-5f; };
+template <> struct Tol<double> { static constexpr double v = 1e-12; };
+
+/// A frame on one support foot with `load` N split so that d/Σp = skew (left edge positive).
+template <class S> struct Frame {
+  SensorReadings<S> sensors{};
+  gait::StabilizerInput<S> in{};
+  Frame(Side support, S skew, S load = S(40)) {
+    FootLoadCells<S>& f = support == Side::left ? sensors.left_foot : sensors.right_foot;
+    const S l = load * (S(1) + skew) / S(4), r = load * (S(1) - skew) / S(4);
+    f.load_N = {l, r, l, r};
+    in.sensors = &sensors;
+    in.state = gait::WalkerState::walking;
+    in.swing = support == Side::left ? Side::right : Side::left;
+    in.contact.loaded[support == Side::left ? 0 : 1] = true;
+    in.dt_s = S(0.01);
+  }
+};
+
+template <class St> gait::StabilizerOutput<typename St::Scalar> run(St& s, const gait::StabilizerInput<typename St::Scalar>& in) {
+  gait::StabilizerOutput<typename St::Scalar> out;
+  s.update(in, out);
+  return out;
+}
+
+template <class S> bool zero(const gait::StabilizerOutput<S>& o) {
+  bool z = o.torso_shift_m.isZero(0) && !o.hold_step;
+  for (const auto& c : o.leg)
+    z = z && c.p_sole_m.isZero(0) && c.yaw_rad == S(0) && c.hip_roll_rad == S(0) && c.ankle_roll_rad == S(0) &&
+        c.hip_pitch_rad == S(0) && c.ankle_pitch_rad == S(0) && c.shoulder_pitch_rad == S(0) && c.shoulder_roll_rad == S(0);
+  return z;
+}
+
+template <class S> bool finite(const gait::StabilizerOutput<S>& o) {
+  bool f = o.torso_shift_m.allFinite();
+  for (const auto& c : o.leg)
+    f = f && c.p_sole_m.allFinite() && std::isfinite(c.hip_roll_rad) && std::isfinite(c.ankle_roll_rad) &&
+        std::isfinite(c.shoulder_pitch_rad) && std::isfinite(c.yaw_rad);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE_TEMPLATE("ankle strategy rolls the support ankle against the loaded edge, up to its threshold", S, float, double) {
+  AnkleStrategyParams<S> p;
+  REQUIRE(p.check().ok());
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<S> skew(S(-1), S(1));
+  for (int i = 0; i < 200; ++i) {
+    const Side side = i % 2 ? Side::left : Side::right;
+    const S k = skew(rng);
+    AnkleStrategy<S> a(p);
+    Frame<S> f(side, k);
+    const auto o = run(a, f.in);
+    CHECK(a.status() == StabilizerStatus::ok);
+    const std::size_t s = side == Side::left ? 0 : 1;
+    const S roll = o.leg[s].ankle_roll_rad;
+    CHECK(o.leg[1 - s].ankle_roll_rad == S(0));  // only the support foot
+    CHECK(std::abs(roll) <= p.threshold_rad);
+    if (std::abs(k) <= p.pd.dead_band) CHECK(roll == S(0));
+    else CHECK(roll * k < S(0));  // load on the left edge (k > 0): negative roll, the body turns back right
+    CHECK(o.leg[s].hip_roll_rad == S(0));
+  }
+  // A full edge load with a large gain saturates at the threshold.
+  p.pd.kp = S(100);
+  AnkleStrategy<S> a(p);
+  Frame<S> f(Side::left, S(1));
+  CHECK(run(a, f.in).leg[0].ankle_roll_rad == doctest::Approx(-p.threshold_rad).epsilon(Tol<S>::v));
+}
+
+TEST_CASE_TEMPLATE("ankle and hip strategies: zero error, NaN cells, dead foot, standing, bad parameters", S, float, double) {
+  AnkleStrategy<S> a;
+  HipStrategy<S> h;
+  Frame<S> even(Side::right, S(0));
+  CHECK(zero(run(a, even.in)));
+  CHECK(zero(run(h, even.in)));
+  CHECK(a.status() == StabilizerStatus::ok);
+  Frame<S> nan(Side::left, S(0.9));
+  nan.sensors.left_foot.load_N[1] = std::numeric_limits<S>::quiet_NaN();
+  CHECK(zero(run(a, nan.in)));
+  CHECK(a.status() == StabilizerStatus::nonfinite_input);
+  CHECK(zero(run(h, nan.in)));
+  CHECK(h.status() == StabilizerStatus::nonfinite_input);
+  Frame<S> inf(Side::left, S(0.9));
+  inf.sensors.left_foot.load_N[0] = std::numeric_limits<S>::infinity();
+  CHECK(zero(run(a, inf.in)));
+  CHECK(a.status() == StabilizerStatus::nonfinite_input);
+  Frame<S> dead(Side::left, S(0.9), S(0));  // every cell of the support foot reads 0
+  CHECK(zero(run(a, dead.in)));
+  CHECK(a.status() == StabilizerStatus::no_support_load);
+  Frame<S> standing(Side::left, S(0.9));
+  standing.in.state = gait::WalkerState::standing;
+  CHECK(zero(run(a, standing.in)));
+  CHECK(a.status() == StabilizerStatus::inactive);
+  AnkleStrategyParams<S> bad;
+  bad.pd.kp = std::numeric_limits<S>::quiet_NaN();
+  CHECK(!bad.check().ok());
+  AnkleStrategy<S> b(bad);
+  Frame<S> f(Side::left, S(0.9));
+  CHECK(zero(run(b, f.in)));
+  CHECK(b.status() == StabilizerStatus::invalid_config);
+  HipStrategyParams<S> hb;
+  hb.ratio = S(-1);
+  CHECK(hb.check().error == ConfigError::negative);
+}
+
+TEST_CASE_TEMPLATE("one dead cell: the ankle output stays finite and within its threshold", S, float, double) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<S> skew(S(-1), S(1));
+  AnkleStrategy<S> a;
+  HipStrategy<S> h;
+  for (int i = 0; i < 100; ++i) {
+    Frame<S> f(Side::left, skew(rng));
+    f.sensors.left_foot.load_N[static_cast<std::size_t>(i % 4)] = S(0);
+    const auto oa = run(a, f.in);
+    const auto oh = run(h, f.in);
+    CHECK(finite(oa));
+    CHECK(std::abs(oa.leg[0].ankle_roll_rad) <= a.params().threshold_rad);
+    CHECK(std::abs(oh.leg[0].hip_roll_rad) <= h.params().max_hip_rad);
+  }
+}
+
+TEST_CASE_TEMPLATE("hip strategy: only beyond the ankle's threshold, opposite, 4 : 1, holds the step", S, float, double) {
+  HipStrategyParams<S> hp;
+  AnkleStrategyParams<S> ap;
+  ap.pd = hp.pd;
+  ap.threshold_rad = hp.threshold_rad;
+  for (const Side side : {Side::left, Side::right}) {
+    for (int i = -20; i <= 20; ++i) {
+      const S k = S(i) / S(20);
+      HipStrategy<S> h(hp);
+      AnkleStrategy<S> a(ap);
+      Frame<S> f(side, k);
+      const std::size_t s = side == Side::left ? 0 : 1;
+      const auto oh = run(h, f.in);
+      const auto oa = run(a, f.in);
+      const S hip = oh.leg[s].hip_roll_rad, ankle = oa.leg[s].ankle_roll_rad;
+      // u of the PD (no derivative in the first frame)
+      const S e = std::abs(k) <= hp.pd.dead_band ? S(0) : std::copysign(std::abs(k) - hp.pd.dead_band, k);
+      const S u = hp.pd.kp * e;
+      if (std::abs(u) <= hp.threshold_rad) {
+        CHECK(hip == S(0));
+        CHECK(!oh.hold_step);
+      } else {
+        CHECK(hip * ankle < S(0));  // opposite to the ankle
+        CHECK(std::abs(ankle) == doctest::Approx(hp.threshold_rad).epsilon(Tol<S>::v));
+        CHECK(std::abs(hip) == doctest::Approx(std::min(hp.max_hip_rad, hp.ratio * (std::abs(u) - hp.threshold_rad)))
+                                   .epsilon(S(100) * Tol<S>::v));
+        CHECK(oh.hold_step);
+      }
+    }
+  }
+}
+
+TEST_CASE_TEMPLATE("tilt reduction shifts the torso toward the late foot and stops at its limit", S, float, double) {
+  TiltReductionParams<S> p;
+  TiltReduction<S> t(p);
+  Frame<S> f(Side::left, S(0));
+  CHECK(zero(run(t, f.in)));  // no step yet: no shift
+  S prev = S(0);
+  for (int step = 0; step < 400; ++step) {
+    f.in.timing.last = gait::ImpactTiming::late;
+    f.in.timing.last_side = step % 2 ? Side::left : Side::right;
+    f.in.timing.last_error_s = step % 2 ? S(0.02) : S(0);  // the left foot lands late, the right on time
+    const auto o = run(t, f.in);
+    CHECK(o.torso_shift_m.y() >= prev);  // toward +y, the left (late) foot
+    CHECK(o.torso_shift_m.y() <= p.max_shift_m);
+    prev = o.torso_shift_m.y();
+  }
+  CHECK(prev == doctest::Approx(p.max_shift_m).epsilon(Tol<S>::v));
+  // The same steps mirrored: toward −y.
+  t.reset();
+  run(t, f.in);
+  f.in.timing.last_side = Side::right;
+  f.in.timing.last_error_s = S(0.02);
+  CHECK(run(t, f.in).torso_shift_m.y() < S(0));
+  // NaN error: unchanged, reason given.
+  const S before = t.shift_m();
+  f.in.timing.last_side = Side::left;
+  f.in.timing.last_error_s = std::numeric_limits<S>::quiet_NaN();
+  const auto o = run(t, f.in);
+  CHECK(t.status() == StabilizerStatus::nonfinite_input);
+  CHECK(o.torso_shift_m.y() == before);
+  // On-time impacts (error 0) change nothing.
+  TiltReduction<S> z(p);
+  for (int step = 0; step < 10; ++step) {
+    f.in.timing.last = gait::ImpactTiming::on_time;
+    f.in.timing.last_side = step % 2 ? Side::left : Side::right;
+    f.in.timing.last_error_s = S(0);
+    CHECK(zero(run(z, f.in)));
+  }
+}
+
+TEST_CASE_TEMPLATE("arm swing: each arm opposite to its leg, zero without a step, bounded", S, float, double) {
+  ArmSwing<S> a;
+  Frame<S> f(Side::left, S(0));
+  f.in.plan.length_m = S(0.05);
+  for (int tick = 0; tick < 360; tick += 5) {
+    f.in.left.tick = S(tick);
+    f.in.right.tick = S((tick + 180) % 360);
+    const auto o = run(a, f.in);
+    const S xl = -std::cos(S(tick) * pi_v<S> / S(180));  // the left foot's forward offset's sign
+    if (std::abs(xl) > S(1e-3)) CHECK(o.leg[0].shoulder_pitch_rad * xl > S(0));  // leg forward: arm back (+pitch)
+    CHECK(o.leg[0].shoulder_pitch_rad == doctest::Approx(-o.leg[1].shoulder_pitch_rad).epsilon(Tol<S>::v * 10));
+    CHECK(std::abs(o.leg[0].shoulder_pitch_rad) <= ArmSwingParams<S>{}.max_rad);
+  }
+  f.in.plan.length_m = S(0);
+  CHECK(zero(run(a, f.in)));
+  f.in.plan.length_m = std::numeric_limits<S>::quiet_NaN();
+  CHECK(zero(run(a, f.in)));
+  CHECK(a.status() == StabilizerStatus::nonfinite_input);
+}
+
+TEST_CASE_TEMPLATE("V foot placement: feet outward by l·tan(α/2), β = (π − α)/2", S, float, double) {
+  VFootPlacementParams<S> p;
+  VFootPlacement<S> v(p);
+  Frame<S> f(Side::left, S(0));
+  const auto o = run(v, f.in);
+  CHECK(o.leg[0].p_sole_m.y() > S(0));
+  CHECK(o.leg[1].p_sole_m.y() == -o.leg[0].p_sole_m.y());
+  CHECK(o.leg[0].p_sole_m.y() == doctest::Approx(p.leg_length_m * std::tan(p.spread_rad / 2)).epsilon(Tol<S>::v));
+  CHECK(p.leg_ground_angle_rad() * 2 + p.spread_rad == doctest::Approx(pi_v<S>).epsilon(Tol<S>::v));
+  p.spread_rad = S(0);
+  VFootPlacement<S> none(p);
+  CHECK(zero(run(none, f.in)));
+  p.spread_rad = S(-0.1);
+  VFootPlacement<S> bad(p);
+  CHECK(zero(run(bad, f.in)));
+  CHECK(bad.status() == StabilizerStatus::invalid_config);
+}
+
+TEST_CASE_TEMPLATE("capture point: the swing foot steps toward the tipping side, bounded, NaN IMU held", S, float, double) {
+  CapturePointParams<S> p;
+  for (const Side support : {Side::left, Side::right}) {
+    for (const S roll : {S(-0.3), S(0.3)}) {
+      CapturePointStepping<S> c(p);
+      Frame<S> f(support, S(0));
+      f.in.tilt_rad(0) = roll;  // > 0: leaning right
+      gait::StabilizerOutput<S> o;
+      for (int k = 0; k < 50; ++k) o = run(c, f.in);
+      const std::size_t sw = support == Side::left ? 1 : 0;
+      const S y = o.leg[sw].p_sole_m.y();
+      CHECK(y * roll <= S(0));  // leaning right (roll > 0): the swing foot moves toward −y (right), or not inward past the limit
+      CHECK(y <= p.max_step_m + Tol<S>::v);
+      CHECK(y >= -p.max_step_m - Tol<S>::v);
+      const bool outward = (sw == 0 && roll < 0) || (sw == 1 && roll > 0);
+      if (outward) CHECK(std::abs(y) == doctest::Approx(p.max_step_m).epsilon(S(1e-4)));
+      else CHECK(std::abs(y) <= p.max_inward_m + Tol<S>::v);
+      CHECK(o.leg[1 - sw].p_sole_m.isZero(0));
+    }
+  }
+  // Upright, still, CoP in the middle: nothing.
+  CapturePointStepping<S> c(p);
+  Frame<S> still(Side::left, S(0));
+  CHECK(zero(run(c, still.in)));
+  // NaN gyro: offsets held, reason given.
+  Frame<S> f(Side::left, S(0));
+  f.in.tilt_rad(0) = S(0.3);
+  for (int k = 0; k < 5; ++k) run(c, f.in);
+  const auto held = run(c, f.in);
+  f.sensors.imu.gyro_rad_s(0) = std::numeric_limits<S>::quiet_NaN();
+  const auto o = run(c, f.in);
+  CHECK(c.status() == StabilizerStatus::nonfinite_input);
+  CHECK(finite(o));
+  CHECK(std::abs(o.leg[1].p_sole_m.y()) <= std::abs(held.leg[1].p_sole_m.y()) + S(p.max_rate_m_s) * S(0.01));
+}
+
+TEST_CASE_TEMPLATE("a sum of stabilisers outputs the sum of their outputs", S, float, double) {
+  using Sum = StabilizerSum<AnkleStrategy<S>, HipStrategy<S>, VFootPlacement<S>, ArmSwing<S>, TiltReduction<S>,
+                            CapturePointStepping<S>>;
+  static_assert(gait::Stabilizer<Sum>);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<S> u(S(-1), S(1));
+  Sum sum;
+  AnkleStrategy<S> a;
+  HipStrategy<S> h;
+  VFootPlacement<S> v;
+  ArmSwing<S> w;
+  TiltReduction<S> t;
+  CapturePointStepping<S> c;
+  for (int i = 0; i < 100; ++i) {
+    Frame<S> f(i % 7 < 3 ? Side::left : Side::right, u(rng));
+    f.in.tilt_rad = Vec<S, 2>(S(0.2) * u(rng), S(0.2) * u(rng));
+    f.in.plan.length_m = S(0.03);
+    f.in.left.tick = S(180) * (u(rng) + S(1));
+    f.in.right.tick = std::fmod(f.in.left.tick + S(180), S(360));
+    const auto os = run(sum, f.in);
+    gait::StabilizerOutput<S> o;
+    a.update(f.in, o);
+    h.update(f.in, o);
+    v.update(f.in, o);
+    w.update(f.in, o);
+    t.update(f.in, o);
+    c.update(f.in, o);
+    CHECK(os.hold_step == o.hold_step);
+    for (std::size_t k = 0; k < 2; ++k) {
+      CHECK(os.leg[k].ankle_roll_rad == o.leg[k].ankle_roll_rad);
+      CHECK(os.leg[k].hip_roll_rad == o.leg[k].hip_roll_rad);
+      CHECK(os.leg[k].shoulder_pitch_rad == o.leg[k].shoulder_pitch_rad);
+      CHECK((os.leg[k].p_sole_m - o.leg[k].p_sole_m).isZero(0));
+    }
+  }
+  sum.reset();
+  CHECK(sum.template get<0>().status() == StabilizerStatus::inactive);
+}
+
+template class legkit::stabilize::AnkleStrategy<float>;
+template class legkit::stabilize::HipStrategy<float>;
+template class legkit::stabilize::TiltReduction<float>;
+template class legkit::stabilize::ArmSwing<float>;
+template class legkit::stabilize::VFootPlacement<float>;
+template class legkit::stabilize::CapturePointStepping<float>;
+template class legkit::stabilize::StabilizerSum<legkit::stabilize::AnkleStrategy<double>, legkit::stabilize::HipStrategy<double>>;
