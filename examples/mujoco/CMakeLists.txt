@@ -4,7 +4,7 @@ if(NOT TARGET legkit_sim)
   add_subdirectory(sim ${CMAKE_CURRENT_BINARY_DIR}/sim)
 endif()
 
-foreach(name fumanoid_mjcf stand_sway_demo walk_demo walk_experiments)
+foreach(name fumanoid_mjcf stand_sway_demo walk_demo walk_experiments push_experiments)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE legkit_sim legkit_warnings)
 endforeach()

@@ -1,11 +1,13 @@
 #include "walk_runner.hpp"
 
+#include "pendulum.hpp"
 #include "robots.hpp"
 
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
 #include "legkit/sensors/center_of_pressure.hpp"
+#include "legkit/stabilize/stabilizer_sum.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +36,11 @@ Behaviour constant_walk(const WalkCommand<double>& c) {
 namespace {
 
 template <class S> struct LipmPolicies : gait::DefaultPolicies<S> {};
+template <class S> struct StabilizedPolicies : gait::DefaultPolicies<S> {
+  using Stabilizer = stabilize::StabilizerSum<stabilize::AnkleStrategy<S>, stabilize::HipStrategy<S>,
+                                              stabilize::TiltReduction<S>, stabilize::ArmSwing<S>,
+                                              stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>>;
+};
 template <class S> struct SinePolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::SineSway<S>;
 };
@@ -59,6 +66,8 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   JointVector q_stance = JointVector::Zero(sim.dof());
   for (int j = 0; j < sim.dof(); ++j) q_stance(j) = stance(j);
   sim.reset(q_stance, setup.start_x_m, setup.start_y_m, setup.start_yaw_rad);
+  std::optional<PendulumPusher> pusher;
+  if (setup.push) pusher.emplace(sim, setup.push->release_angle_rad, setup.push->release_time_s);
   const Truth t0 = sim.truth();
   res.p_start = t0.p_World_torso;
   res.yaw_start = yaw_of(t0.R_World_torso);
@@ -104,6 +113,10 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
     s.imu.roll_rad = static_cast<typename Walker::Scalar>(f.sensors.imu.roll_rad);
     s.imu.pitch_rad = static_cast<typename Walker::Scalar>(f.sensors.imu.pitch_rad);
     const auto out = walker.update(s);
+    if (out.state == gait::WalkerState::fallen && !res.walker_fallen) {
+      res.walker_fallen = true;
+      res.walker_fallen_s = f.time_s;
+    }
     for (std::size_t e = 0; e < out.n_events; ++e) {
       const auto& ev = out.events[e];
       if (std::getenv("LEGKIT_WALK_DEBUG") && ev.kind != gait::WalkerEventKind::touchdown && ev.kind != gait::WalkerEventKind::lift_off)
@@ -163,6 +176,7 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   opt.frame_rate_hz = setup.frame_rate_hz;
   opt.command_delay_frame = setup.command_delay;
   opt.csv_path = setup.csv_path;
+  if (pusher) opt.after_step = [&](Simulation& s) { pusher->update(s); };
   opt.stop_when = [&](const Simulation& s) {
     if (control.end_run) return true;
     const Eigen::Vector3d p = s.truth().p_World_torso;
@@ -186,6 +200,11 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   res.end_time_s = sim.time();
   res.rejected_targets = report.rejected_targets;
   res.real_time_factor = report.real_time_factor;
+  if (pusher && pusher->hit()) {
+    res.push_hit = true;
+    res.push_energy_J = pusher->impact_energy_J();
+    res.push_time_s = pusher->impact_time_s();
+  }
   res.p_end = t1.p_World_torso;
   res.yaw_end = yaw_of(t1.R_World_torso);
   const Eigen::Vector2d d = res.p_end.head<2>() - res.p_start.head<2>();
@@ -213,6 +232,32 @@ WalkResult run_robot(Simulation& sim, const Adaptor& robot, const WalkSetup& set
   cp.loaded_start_N = {weight_N, weight_N};
   cp.cell_saturation_N = sim.description().load_cells.full_scale_N;
   parts.contact = gait::SensedContact<S>(cp);
+  if constexpr (requires { parts.stabilizer.template get<0>(); }) {
+    const StabilizerSetup& st = *setup.stabilizer;
+    stabilize::SupportLoadParams<S> load;
+    load.cell_offset_N = sim.load_cell_offsets_N();
+    load.layout = cell_layout(setup.robot);
+    auto ankle = st.ankle_params;
+    ankle.load = load;
+    if (!st.ankle) ankle.pd.kp = ankle.pd.kd = 0.0;
+    auto hip = st.hip_params;
+    hip.load = load;
+    if (!st.hip) hip.ratio = 0.0;
+    auto tilt = st.tilt_params;
+    if (!st.tilt) tilt.ki_m_per_s = 0.0;
+    auto arms = st.arm_params;
+    if (!st.arms) arms.gain_rad_per_m = 0.0;
+    auto v = st.v_params;
+    v.leg_length_m = robot.leg_length();
+    if (!st.v_feet) v.spread_rad = 0.0;
+    auto cap = st.capture_params;
+    cap.load = load;
+    cap.com_height_m = robot.com_height();
+    if (!st.capture) cap.step_gain = 0.0;
+    parts.stabilizer = typename P::Stabilizer(stabilize::AnkleStrategy<S>(ankle), stabilize::HipStrategy<S>(hip),
+                                              stabilize::TiltReduction<S>(tilt), stabilize::ArmSwing<S>(arms),
+                                              stabilize::VFootPlacement<S>(v), stabilize::CapturePointStepping<S>(cap));
+  }
   gait::Walker<Adaptor, P> walker(robot, setup.params, parts);
   return drive(sim, walker, robot, setup);
 }
@@ -239,19 +284,25 @@ WalkResult run_walk(const WalkSetup& setup_in) {
   WalkSetup setup = setup_in;
   if (setup.robot == WalkRobot::fumanoid) {
     const fumanoid::RobotGeometry<double> g{};
-    Simulation sim(fumanoid_description(g));
+    FumanoidModelOptions mo;
+    if (setup.push) mo.world.pendulum = setup.push->pendulum;
+    Simulation sim(fumanoid_description(g, mo));
     perturb(sim, setup.perturb, setup);
     if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
     const fumanoid::WalkAdaptor<double> robot(g);
     const double weight = fumanoid::total_mass(g) * gravity_v<double>;
+    if (setup.stabilizer) return run_robot<StabilizedPolicies>(sim, robot, setup, weight);  // with the LIPM sway
     return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                        : run_robot<SinePolicies>(sim, robot, setup, weight);
   }
-  Simulation sim(op3_description());
+  WorldOptions world;
+  if (setup.push) world.pendulum = setup.push->pendulum;
+  Simulation sim(op3_description(world));
   perturb(sim, setup.perturb, setup);
   if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
   const op3::WalkAdaptor<double> robot;
   const double weight = op3::make_robot<double>().total_mass * gravity_v<double>;
+  if (setup.stabilizer) return run_robot<StabilizedPolicies>(sim, robot, setup, weight);
   return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                      : run_robot<SinePolicies>(sim, robot, setup, weight);
 }

@@ -7,8 +7,15 @@
 
 #include "harness.hpp"
 #include "recorder.hpp"
+#include "world.hpp"
 
 #include "legkit/gait/walker_params.hpp"
+#include "legkit/stabilize/ankle_strategy.hpp"
+#include "legkit/stabilize/arm_swing.hpp"
+#include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/tilt_reduction.hpp"
+#include "legkit/stabilize/v_foot_placement.hpp"
 
 #include <Eigen/Core>
 
@@ -40,6 +47,27 @@ struct Perturbations {
   std::vector<int> offset_joints{};  ///< joints whose servos are off (empty: all)
 };
 
+/// The stabilisers of a run (legkit/stabilize/), summed in the walker's slot;
+/// a member switched off contributes nothing. The runner fills in what it
+/// knows of the robot: the cells' offsets and layout, the leg length and CoM height.
+struct StabilizerSetup {
+  bool ankle = false, hip = false, tilt = false, arms = false, v_feet = false, capture = false;
+  stabilize::AnkleStrategyParams<double> ankle_params{};
+  stabilize::HipStrategyParams<double> hip_params{};
+  stabilize::TiltReductionParams<double> tilt_params{};
+  stabilize::ArmSwingParams<double> arm_params{};
+  stabilize::VFootPlacementParams<double> v_params{};
+  stabilize::CapturePointParams<double> capture_params{};
+};
+
+/// One push of the pendulum (thesis §8.3): the model gets the pendulum, held
+/// at its release angle until release_time_s.
+struct PushSetup {
+  PendulumParams pendulum{};
+  double release_angle_rad = 0.0;
+  double release_time_s = 0.0;
+};
+
 /// What a behaviour sees and sends (no ground truth: a robot's behaviour has none).
 struct WalkControl {
   double time_s = 0.0;
@@ -69,6 +97,8 @@ struct WalkSetup {
   std::optional<double> finish_x_m{};  ///< end the run when the torso passes this x
   bool stop_at_field_edge = true;      ///< end the run when the torso leaves the field
   Perturbations perturb{};
+  std::optional<StabilizerSetup> stabilizer{};  ///< none: the DefaultPolicies' NoStabilizer
+  std::optional<PushSetup> push{};              ///< the pendulum pusher (FUmanoid only)
   double servo_speed_scale = 1.0;
   bool command_delay = false;  ///< every command one frame late (bus latency)
   double frame_rate_hz = 100.0;
@@ -115,6 +145,10 @@ struct WalkResult {
   double impact_error_max_abs_s = 0.0;
   int ik_clamped_frames = 0, rejected_targets = 0, degraded_frames = 0;
   double real_time_factor = 0.0;
+  bool walker_fallen = false;    ///< the walker's fall detector fired
+  double walker_fallen_s = 0.0;
+  bool push_hit = false;         ///< the pendulum touched the robot (PushSetup)
+  double push_energy_J = 0.0, push_time_s = 0.0;
   gait::Odometry<double> odometry{};
   std::vector<WalkLogRow> log{};
   RenderResult render{};         ///< status off unless WalkSetup::render.dir was set
