@@ -68,6 +68,7 @@ template <class S> bool finite(const gait::StabilizerOutput<S>& o) {
 
 TEST_CASE_TEMPLATE("ankle strategy rolls the support ankle against the loaded edge, up to its threshold", S, float, double) {
   AnkleStrategyParams<S> p;
+  p.pd.nominal_rate = S(0);  // the raw d / Σp (the learned profile: its own test)
   REQUIRE(p.check().ok());
   std::mt19937 rng(42);
   std::uniform_real_distribution<S> skew(S(-1), S(1));
@@ -147,6 +148,7 @@ TEST_CASE_TEMPLATE("one dead cell: the ankle output stays finite and within its 
 
 TEST_CASE_TEMPLATE("hip strategy: only beyond the ankle's threshold, opposite, 4 : 1, holds the step", S, float, double) {
   HipStrategyParams<S> hp;
+  hp.pd.nominal_rate = S(0);
   AnkleStrategyParams<S> ap;
   ap.pd = hp.pd;
   ap.threshold_rad = hp.threshold_rad;
@@ -174,6 +176,31 @@ TEST_CASE_TEMPLATE("hip strategy: only beyond the ankle's threshold, opposite, 4
         CHECK(oh.hold_step);
       }
     }
+  }
+}
+
+TEST_CASE_TEMPLATE("the learned load profile: the gait's own load roll is no error, a deviation from it is", S, float, double) {
+  AnkleStrategy<S> a;
+  const auto gait_d = [](S u) { return S(0.95) - S(1.4) * u; };  // outer edge at touchdown, rolling inward
+  for (int step = 0; step < 40; ++step) {
+    const Side side = step % 2 ? Side::left : Side::right;
+    for (int k = 0; k < 25; ++k) {
+      const S u = S(k) / S(25);
+      Frame<S> f(side, side_sign<S>(side) * gait_d(u));
+      f.in.step_progress = u;
+      const auto o = run(a, f.in);
+      const std::size_t s = side_index(side);
+      if (step < 2) CHECK(o.leg[s].ankle_roll_rad == S(0));  // not trusted yet
+      if (step >= 20) CHECK(std::abs(o.leg[s].ankle_roll_rad) < S(1e-3));  // learned: no correction
+    }
+  }
+  // The same step with the load pushed toward the left edge: a correction against it.
+  for (int k = 0; k < 25; ++k) {
+    const S u = S(k) / S(25);
+    Frame<S> f(Side::left, std::min(S(1), gait_d(u) + S(0.6)));
+    f.in.step_progress = u;
+    const auto o = run(a, f.in);
+    if (gait_d(u) + S(0.6) < S(0.9)) CHECK(o.leg[0].ankle_roll_rad < S(0));
   }
 }
 

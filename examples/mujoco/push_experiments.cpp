@@ -85,13 +85,14 @@ int main(int argc, char** argv) {
   int runs = 20;
   bool quick = false, frontback = false, verbose = false;
   std::vector<double> only_energies;
-  std::string only_config;
+  std::string only_config, csv;
   std::string readme;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[i], "--frontback") == 0) frontback = true;
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
+    else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
     else if (std::strcmp(argv[i], "--energy") == 0 && i + 1 < argc) only_energies.push_back(std::atof(argv[++i]));
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) only_config = argv[++i];
     else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) readme = argv[++i];
@@ -147,7 +148,8 @@ int main(int argc, char** argv) {
             std::mt19937 rng(7000U + static_cast<unsigned>(k));
             const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
             const sim::PushFrom from = k % 2 == 0 ? dir.first : dir.second;
-            const sim::PushOutcome o = tests[ci].push(E, from, phase);
+            const std::string path = csv.empty() ? std::string() : csv + "_" + std::to_string(ci) + "_" + std::to_string(k) + ".csv";
+            const sim::PushOutcome o = tests[ci].push(E, from, phase, nullptr, path);
             if (verbose)
               std::fprintf(stderr, "%s %s %.1f J from %s phase %.2f: hit %d E %.2f J at %.2f s, %s (fall %.2f s)\n", cs[ci].name,
                            sim::to_string(g), E, sim::to_string(from), o.phase, int(o.hit), o.energy_J, o.impact_s,

@@ -55,7 +55,8 @@ PushTest::PushTest(PushGait gait, std::optional<StabilizerSetup> stabilizer)
   log_ = std::move(r.log);
 }
 
-PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkResult* detail) const {
+PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkResult* detail,
+                           const std::string& csv_path) const {
   PushOutcome o;
   const double cycle_s = 2.0 / walk_params(WalkRobot::fumanoid).steps_per_s;
   const double t_hit = window_start_s + phase * cycle_s;
@@ -89,6 +90,8 @@ PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkRes
   push.release_time_s = t_hit - pendulum_swing_time_s(push.release_angle_rad, push.pendulum);
   WalkSetup s = setup(t_hit + survive_s + 0.05);
   s.push = push;
+  s.csv_path = csv_path;
+  s.keep_log = detail != nullptr;
   WalkResult r = run_walk(s);
   o.hit = r.push_hit;
   o.energy_J = r.push_energy_J;

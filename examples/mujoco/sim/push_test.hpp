@@ -44,7 +44,9 @@ class PushTest {
 
   PushTest(PushGait gait, std::optional<StabilizerSetup> stabilizer);
   /// A push at phase ∈ [0, 1) of the gait cycle after window_start_s.
-  [[nodiscard]] PushOutcome push(double energy_J, PushFrom from, double phase, WalkResult* detail = nullptr) const;
+  /// csv_path: the harness' per-frame CSV of this run (empty: none).
+  [[nodiscard]] PushOutcome push(double energy_J, PushFrom from, double phase, WalkResult* detail = nullptr,
+                                 const std::string& csv_path = {}) const;
   /// The undisturbed walk survived as long as a push run lasts.
   [[nodiscard]] bool baseline_walks() const { return baseline_ok_; }
 

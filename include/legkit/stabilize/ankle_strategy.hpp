@@ -6,29 +6,44 @@
 #include "legkit/stabilize/support_foot_load.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace legkit::stabilize {
 
-/// The PD law both coronal strategies share: u = kp·e + kd·ė on e = d / Σp
-/// beyond a dead band, ė low-passed; reset when the support foot changes.
+/// The PD law both coronal strategies share: u = kp·e + kd·ė, e the support
+/// foot's d / Σp minus its nominal value at this point of the step, beyond a
+/// dead band; ė low-passed. The nominal profile is learned while walking: the
+/// gait itself rolls the load across the sole every step (in the MuJoCo
+/// FUmanoid from the outer edge at touchdown, d / Σp ≈ ±0.95, to the inner
+/// one), so only the deviation from it is a disturbance.
 template <class Scalar_> struct LoadPdParams {
-  /// rad per unit of d / Σp (1: all load on one edge). Assumed: 0.3 rad at the
-  /// edge, tuned in the MuJoCo push test (examples/mujoco/push_experiments); tune on the robot.
+  /// rad per unit of d / Σp (1: all load on one edge). Assumed, tuned in the
+  /// MuJoCo push test (examples/mujoco/push_experiments); tune on the robot.
   Scalar_ kp = Scalar_(0.3);
   /// rad·s per unit of d / Σp per second. Assumed, tuned as kp.
   Scalar_ kd = Scalar_(0.01);
-  /// |d / Σp| below this is the normal gait's own load shift, not a push (assumed: 0.2).
-  Scalar_ dead_band = Scalar_(0.2);
+  /// |e| below this is the gait's own step-to-step variation, not a push (assumed: 0.15).
+  Scalar_ dead_band = Scalar_(0.15);
   /// Time constant of the derivative's low-pass, s (assumed: two 100 Hz frames).
   Scalar_ derivative_tau_s = Scalar_(0.02);
+  /// How fast the nominal profile follows the measured one, per frame in a
+  /// bin, [0, 1] (assumed: 0.2, about 90 % learned after the slow start; 0: no
+  /// nominal, e = d / Σp).
+  Scalar_ nominal_rate = Scalar_(0.2);
+  /// Frames a bin of the profile must have seen before it is trusted (assumed:
+  /// 10, about four steps at 4 steps/s and 100 frames/s); until then e = 0.
+  std::uint32_t nominal_min_frames = 10;
 
   [[nodiscard]] ConfigCheck check() const noexcept {
     legkit::detail::ConfigChecker c;
     c.bounded(kp, 1e3, "kp").bounded(kd, 1e3, "kd").bounded(dead_band, 1.0, "dead_band")
         .require(kp >= Scalar_(0) && kd >= Scalar_(0), ConfigError::negative, "kp/kd")
-        .require(dead_band >= Scalar_(0) && dead_band < Scalar_(1), ConfigError::out_of_range, "dead_band")
-        .magnitude(derivative_tau_s, 1e-6, 1e3, "derivative_tau_s");
+        .require(dead_band >= Scalar_(0) && dead_band < Scalar_(2), ConfigError::out_of_range, "dead_band")
+        .magnitude(derivative_tau_s, 1e-6, 1e3, "derivative_tau_s")
+        .bounded(nominal_rate, 1.0, "nominal_rate")
+        .require(nominal_rate >= Scalar_(0) && nominal_rate <= Scalar_(1), ConfigError::out_of_range, "nominal_rate");
     return c.result();
   }
 };
@@ -36,10 +51,26 @@ template <class Scalar_> struct LoadPdParams {
 namespace detail {
 template <class Scalar_> class LoadPd {
  public:
-  /// u for this frame's error e (finite) after dt_s (0: no derivative this frame).
-  Scalar_ update(const LoadPdParams<Scalar_>& p, Side support, Scalar_ d_norm, Scalar_ dt_s) noexcept {
-    const Scalar_ a = std::abs(d_norm);
-    const Scalar_ e = a <= p.dead_band ? Scalar_(0) : std::copysign(a - p.dead_band, d_norm);
+  static constexpr std::size_t bins = 10;  ///< of the step's progress, per support side
+
+  /// u for this frame: support foot, its d / Σp (finite), the step's progress
+  /// u ∈ [0, 1], dt_s since the last frame (0: no derivative this frame).
+  Scalar_ update(const LoadPdParams<Scalar_>& p, Side support, Scalar_ d_norm, Scalar_ progress, Scalar_ dt_s) noexcept {
+    Scalar_ dev = d_norm;
+    if (p.nominal_rate > Scalar_(0)) {
+      const Scalar_ x = std::isfinite(progress) ? std::clamp(progress, Scalar_(0), Scalar_(1)) : Scalar_(0);
+      const std::size_t b = std::min(bins - 1, static_cast<std::size_t>(x * Scalar_(bins)));
+      Scalar_& n = nominal_[side_index(support)][b];
+      std::uint32_t& seen = seen_[side_index(support)][b];
+      const bool trusted = seen >= p.nominal_min_frames;
+      dev = trusted ? d_norm - n : Scalar_(0);
+      if (!trusted || std::abs(dev) <= Scalar_(2) * p.dead_band) {  // a push does not teach the profile
+        n = legkit::detail::flush_subnormal(n + p.nominal_rate * (d_norm - n));
+        if (seen < 0xFFFFFFFFU) ++seen;
+      }
+    }
+    const Scalar_ a = std::abs(dev);
+    const Scalar_ e = a <= p.dead_band ? Scalar_(0) : std::copysign(a - p.dead_band, dev);
     if (!have_ || support != side_ || !(dt_s > Scalar_(0))) {
       rate_ = have_ && support == side_ ? rate_ : Scalar_(0);
     } else {
@@ -52,12 +83,19 @@ template <class Scalar_> class LoadPd {
     e_prev_ = e;
     return p.kp * e + p.kd * rate_;
   }
+  /// Forget the derivative (a gap in the input), keep the learned profile.
+  void restart() noexcept {
+    have_ = false;
+    rate_ = e_prev_ = Scalar_(0);
+  }
   void reset() noexcept { *this = LoadPd{}; }
 
  private:
   bool have_ = false;
   Side side_ = Side::left;
   Scalar_ e_prev_ = Scalar_(0), rate_ = Scalar_(0);
+  std::array<std::array<Scalar_, bins>, 2> nominal_{};
+  std::array<std::array<std::uint32_t, bins>, 2> seen_{};
 };
 }  // namespace detail
 
@@ -97,17 +135,17 @@ template <class Scalar_> class AnkleStrategy {
       return;
     }
     if (!stabilising_state(in.state)) {
-      pd_.reset();
+      pd_.restart();
       status_ = StabilizerStatus::inactive;
       return;
     }
     const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
     if (!load.ok() || !std::isfinite(in.dt_s)) {
-      pd_.reset();
+      pd_.restart();
       status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
       return;
     }
-    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.dt_s);
+    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
     out.leg[side_index(load.side)].ankle_roll_rad -= std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
     status_ = StabilizerStatus::ok;
   }

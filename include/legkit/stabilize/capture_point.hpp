@@ -17,8 +17,11 @@ template <class Scalar_> struct CapturePointParams {
   Scalar_ com_height_m = Scalar_(0.22);
   /// Gravity, m/s² (standard gravity).
   Scalar_ gravity_m_s2 = Scalar_(9.80665);
-  /// Weight of the support foot's CoP offset in ξ (1: the LIPM's pivot; 0: IMU only). Assumed.
-  Scalar_ cop_weight = Scalar_(1);
+  /// Weight of the support foot's CoP offset in ξ (1: the LIPM's pivot; 0:
+  /// IMU only). Default 0: the walking FUmanoid's CoP sweeps the whole sole
+  /// every step (touchdown on the outer edge, measured in MuJoCo), which
+  /// alone would pass the dead band; raise it with a learned CoP profile.
+  Scalar_ cop_weight = Scalar_(0);
   /// |ξ| below this is the gait's own sway, m (assumed: 1.5 cm, tuned in the MuJoCo push test).
   Scalar_ dead_band_m = Scalar_(0.015);
   /// Foot target moved per metre of ξ beyond the dead band (assumed: 1, step onto the capture point).

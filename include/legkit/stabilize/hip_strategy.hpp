@@ -53,17 +53,17 @@ template <class Scalar_> class HipStrategy {
       return;
     }
     if (!stabilising_state(in.state)) {
-      pd_.reset();
+      pd_.restart();
       status_ = StabilizerStatus::inactive;
       return;
     }
     const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
     if (!load.ok() || !std::isfinite(in.dt_s)) {
-      pd_.reset();
+      pd_.restart();
       status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
       return;
     }
-    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.dt_s);
+    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
     const Scalar excess = u - std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
     const Scalar hip = std::clamp(params_.ratio * excess, -params_.max_hip_rad, params_.max_hip_rad);
     out.leg[side_index(load.side)].hip_roll_rad += hip;
