@@ -84,14 +84,14 @@ TEST_CASE_TEMPLATE("ankle strategy rolls the support ankle against the loaded ed
     CHECK(o.leg[1 - s].ankle_roll_rad == S(0));  // only the support foot
     CHECK(std::abs(roll) <= p.threshold_rad);
     if (std::abs(k) <= p.pd.dead_band) CHECK(roll == S(0));
-    else CHECK(roll * k < S(0));  // load on the left edge (k > 0): negative roll, the body turns back right
+    else CHECK(roll * k > S(0));  // load on the left edge (k > 0): positive roll, the lifted right edge pressed down
     CHECK(o.leg[s].hip_roll_rad == S(0));
   }
   // A full edge load with a large gain saturates at the threshold.
   p.pd.kp = S(100);
   AnkleStrategy<S> a(p);
   Frame<S> f(Side::left, S(1));
-  CHECK(run(a, f.in).leg[0].ankle_roll_rad == doctest::Approx(-p.threshold_rad).epsilon(Tol<S>::v));
+  CHECK(run(a, f.in).leg[0].ankle_roll_rad == doctest::Approx(p.threshold_rad).epsilon(Tol<S>::v));
 }
 
 TEST_CASE_TEMPLATE("ankle and hip strategies: zero error, NaN cells, dead foot, standing, bad parameters", S, float, double) {
@@ -200,7 +200,7 @@ TEST_CASE_TEMPLATE("the learned load profile: the gait's own load roll is no err
     Frame<S> f(Side::left, std::min(S(1), gait_d(u) + S(0.6)));
     f.in.step_progress = u;
     const auto o = run(a, f.in);
-    if (gait_d(u) + S(0.6) < S(0.9)) CHECK(o.leg[0].ankle_roll_rad < S(0));
+    if (gait_d(u) + S(0.6) < S(0.9)) CHECK(o.leg[0].ankle_roll_rad > S(0));
   }
 }
 

@@ -6,13 +6,15 @@
 // the same pushes for every configuration); survival = no fall within 3 s.
 //
 //   push_experiments [--runs N] [--quick] [--frontback] [--readme FILE]
-//                    [--energy E]... [--config PREFIX] [--verbose]
+//                    [--energy E]... [--config PREFIX] [--verbose] [--csv PREFIX] [--set NAME=VALUE]...
 //
 // --runs: pushes per cell (default 20); --quick: 4 pushes, energies 2.5 and
 // 3.5 J only; --frontback: also pushes from the front and the back;
 // --readme: replace the block between <!-- push_experiments:begin --> and
 // <!-- push_experiments:end --> in FILE with the tables (only at >= 20 runs);
-// --energy, --config (name prefix), --verbose (each push on stderr): for tuning.
+// --energy, --config (name prefix), --verbose (each push on stderr), --csv
+// PREFIX (each run's harness CSV), --set NAME=VALUE (a stabiliser parameter,
+// see apply_overrides): for tuning.
 #include "push_test.hpp"
 
 #include <chrono>
@@ -34,6 +36,31 @@ struct Config {
 };
 
 /// The configurations compared; "best" is the recommended default of the README.
+/// --set NAME=VALUE overrides (for tuning; the README table uses the defaults).
+std::vector<std::pair<std::string, double>> g_overrides;
+
+void apply_overrides(sim::StabilizerSetup& s) {
+  for (const auto& [k, v] : g_overrides) {
+    if (k == "kp") s.ankle_params.pd.kp = s.hip_params.pd.kp = v;
+    else if (k == "kd") s.ankle_params.pd.kd = s.hip_params.pd.kd = v;
+    else if (k == "dead_band") s.ankle_params.pd.dead_band = s.hip_params.pd.dead_band = v;
+    else if (k == "nominal_rate") s.ankle_params.pd.nominal_rate = s.hip_params.pd.nominal_rate = v;
+    else if (k == "threshold") s.ankle_params.threshold_rad = s.hip_params.threshold_rad = v;
+    else if (k == "ratio") s.hip_params.ratio = v;
+    else if (k == "max_hip") s.hip_params.max_hip_rad = v;
+    else if (k == "hold") s.hip_params.hold_step = v != 0.0;
+    else if (k == "cap_gain") s.capture_params.step_gain = v;
+    else if (k == "cap_db") s.capture_params.dead_band_m = v;
+    else if (k == "cap_max") s.capture_params.max_step_m = v;
+    else if (k == "cap_rate") s.capture_params.max_rate_m_s = v;
+    else if (k == "cap_tau") s.capture_params.return_tau_s = v;
+    else if (k == "cap_cop") s.capture_params.cop_weight = v;
+    else if (k == "v") s.v_feet = v != 0.0;
+    else if (k == "spread") s.v_params.spread_rad = v;
+    else std::fprintf(stderr, "push_experiments: unknown --set %s\n", k.c_str());
+  }
+}
+
 std::vector<Config> configs() {
   sim::StabilizerSetup ankle;
   ankle.ankle = true;
@@ -41,6 +68,9 @@ std::vector<Config> configs() {
   thesis.hip = true;
   sim::StabilizerSetup best = thesis;
   best.capture = true;
+  apply_overrides(ankle);
+  apply_overrides(thesis);
+  apply_overrides(best);
   return {{"none", std::nullopt}, {"ankle", ankle}, {"ankle + hip (thesis)", thesis}, {"best: ankle + hip + capture point", best}};
 }
 
@@ -93,6 +123,12 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--frontback") == 0) frontback = true;
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
     else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
+    else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) return 2;
+      g_overrides.emplace_back(kv.substr(0, eq), std::atof(kv.c_str() + eq + 1));
+    }
     else if (std::strcmp(argv[i], "--energy") == 0 && i + 1 < argc) only_energies.push_back(std::atof(argv[++i]));
     else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) only_config = argv[++i];
     else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) readme = argv[++i];
@@ -178,7 +214,7 @@ int main(int argc, char** argv) {
   std::snprintf(b, sizeof b, "Took %.0f s wall clock on this machine.", wall);
   rep.line(b);
   if (!readme.empty()) {
-    if (runs >= 20 && !quick && only_energies.empty() && only_config.empty()) replace_block(readme, rep.md.str());
+    if (runs >= 20 && !quick && only_energies.empty() && only_config.empty() && g_overrides.empty()) replace_block(readme, rep.md.str());
     else std::fprintf(stderr, "push_experiments: --readme needs >= 20 runs and no --quick; not rewritten\n");
   }
   return 0;

@@ -116,12 +116,14 @@ template <class Scalar_> struct AnkleStrategyParams {
   }
 };
 
-/// Adds to the support leg's ankle_roll_rad: −clamp(u, ±threshold), u the PD
-/// of d / Σp. Sign: load on the foot's left edge (d > 0, the robot tips to
-/// its left) gives a negative roll about the torso's +x, which turns the
-/// shank and the body above it back to the right over the planted foot.
+/// Adds to the support leg's ankle_roll_rad: +clamp(u, ±threshold), u the PD
+/// of the deviation of d / Σp. Sign: load on the foot's left edge (d > 0, the
+/// robot tipping to its left over that edge) gives a positive roll about the
+/// torso's +x: the foot turns its lifted right edge down against the ground,
+/// which turns the leg and the body above it back to the right (in MuJoCo the
+/// opposite sign made every push worse).
 /// Neutral (nothing added) while not walking, without support load, on
-/// non-finite cells (PD state reset) and with invalid parameters; status() says why.
+/// non-finite cells (derivative restarted) and with invalid parameters; status() says why.
 template <class Scalar_> class AnkleStrategy {
  public:
   using Scalar = Scalar_;
@@ -146,7 +148,7 @@ template <class Scalar_> class AnkleStrategy {
       return;
     }
     const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
-    out.leg[side_index(load.side)].ankle_roll_rad -= std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
+    out.leg[side_index(load.side)].ankle_roll_rad += std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
     status_ = StabilizerStatus::ok;
   }
   void reset() noexcept {

@@ -36,8 +36,8 @@ template <class Scalar_> struct HipStrategyParams {
   }
 };
 
-/// Adds to the support leg's hip_roll_rad: clamp(ratio·(u − clamp(u, ±threshold)), ±max_hip_rad),
-/// the opposite sign of the ankle's −clamp(u, ±threshold) (u: the PD of d / Σp,
+/// Adds to the support leg's hip_roll_rad: −clamp(ratio·(u − clamp(u, ±threshold)), ±max_hip_rad),
+/// the opposite sign of the ankle's +clamp(u, ±threshold) (u: the PD of d / Σp,
 /// see AnkleStrategy); sets hold_step while that is not 0. Neutral in the same
 /// cases as AnkleStrategy, with the same status values.
 template <class Scalar_> class HipStrategy {
@@ -65,7 +65,7 @@ template <class Scalar_> class HipStrategy {
     }
     const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
     const Scalar excess = u - std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
-    const Scalar hip = std::clamp(params_.ratio * excess, -params_.max_hip_rad, params_.max_hip_rad);
+    const Scalar hip = -std::clamp(params_.ratio * excess, -params_.max_hip_rad, params_.max_hip_rad);
     out.leg[side_index(load.side)].hip_roll_rad += hip;
     if (hip != Scalar(0) && params_.hold_step) out.hold_step = true;
     status_ = StabilizerStatus::ok;
