@@ -3,6 +3,8 @@
 // foot edge, saturation at their limits, zero output on zero error, neutral
 // output and a reason for NaN/inf sensors, dead cells and bad parameters,
 // and the sum of several equal to the sum of their outputs.
+#include "legkit/gait/walker.hpp"
+#include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
@@ -354,6 +356,46 @@ TEST_CASE_TEMPLATE("a sum of stabilisers outputs the sum of their outputs", S, f
   }
   sum.reset();
   CHECK(sum.template get<0>().status() == StabilizerStatus::inactive);
+}
+
+// The README's calling pattern ("Stabilisers and the push test").
+template <class S> struct Stabilised : legkit::gait::DefaultPolicies<S> {
+  using Stabilizer = legkit::stabilize::StabilizerSum<legkit::stabilize::AnkleStrategy<S>,
+                                                      legkit::stabilize::CapturePointStepping<S>>;
+};
+
+TEST_CASE_TEMPLATE("the README's recommended stabilisers in a walker: finite targets, inside the limits", S, float, double) {
+  const legkit::fumanoid::WalkAdaptor<S> robot;
+  legkit::stabilize::SupportLoadParams<S> load;  // load.cell_offset_N: the calibration, as for the contact detector
+  legkit::stabilize::AnkleStrategyParams<S> ankle;
+  ankle.load = load;
+  legkit::stabilize::CapturePointParams<S> capture;
+  capture.load = load;
+  capture.com_height_m = robot.com_height();
+  legkit::gait::WalkerParts<Stabilised<S>> parts;
+  parts.stabilizer = typename Stabilised<S>::Stabilizer(legkit::stabilize::AnkleStrategy<S>(ankle),
+                                                        legkit::stabilize::CapturePointStepping<S>(capture));
+  legkit::gait::Walker<legkit::fumanoid::WalkAdaptor<S>, Stabilised<S>> walker(robot, {}, parts);
+  walker.start();
+  walker.set_command({S(0.1), S(0), S(0)});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<S> noise(S(-0.3), S(0.3));
+  SensorReadings<S> s;
+  for (int k = 0; k < 600; ++k) {
+    s.time_s = 0.01 * k;
+    const bool left_up = (k / 25) % 2 == 1;
+    for (std::size_t c = 0; c < 4; ++c) {
+      s.left_foot.load_N[c] = left_up ? S(0) : S(12) * (S(1) + noise(rng));
+      s.right_foot.load_N[c] = left_up ? S(12) * (S(1) + noise(rng)) : S(0);
+    }
+    s.imu.accel_m_s2 = Vec3<S>(S(0), S(0), S(9.81));
+    s.imu.gyro_rad_s = Vec3<S>(noise(rng), noise(rng), S(0));
+    const auto f = walker.update(s);
+    CHECK(f.q.allFinite());
+    CHECK((f.q.array() >= robot.lower().array()).all());
+    CHECK((f.q.array() <= robot.upper().array()).all());
+  }
+  CHECK(walker.steps() > 10);
 }
 
 template class legkit::stabilize::AnkleStrategy<float>;

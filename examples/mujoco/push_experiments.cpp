@@ -14,7 +14,8 @@
 // <!-- push_experiments:end --> in FILE with the tables (only at >= 20 runs);
 // --energy, --config (name prefix), --verbose (each push on stderr), --csv
 // PREFIX (each run's harness CSV), --set NAME=VALUE (a stabiliser parameter,
-// see apply_overrides): for tuning.
+// see apply_overrides), --seed-base S (push k: seed S + k; tune on other
+// seeds than the table's 7000): for tuning.
 #include "push_test.hpp"
 
 #include <chrono>
@@ -62,12 +63,9 @@ void apply_overrides(sim::StabilizerSetup& s) {
 }
 
 std::vector<Config> configs() {
-  sim::StabilizerSetup ankle;
-  ankle.ankle = true;
-  sim::StabilizerSetup thesis = ankle;
-  thesis.hip = true;
-  sim::StabilizerSetup best = thesis;
-  best.capture = true;
+  sim::StabilizerSetup ankle = sim::ankle_stabilizer();
+  sim::StabilizerSetup thesis = sim::thesis_stabilizer();
+  sim::StabilizerSetup best = sim::recommended_stabilizer();
   apply_overrides(ankle);
   apply_overrides(thesis);
   apply_overrides(best);
@@ -116,12 +114,14 @@ int main(int argc, char** argv) {
   bool quick = false, frontback = false, verbose = false;
   std::vector<double> only_energies;
   std::string only_config, csv;
+  unsigned seed_base = 7000;
   std::string readme;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[i], "--frontback") == 0) frontback = true;
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
+    else if (std::strcmp(argv[i], "--seed-base") == 0 && i + 1 < argc) seed_base = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
       const std::string kv = argv[++i];
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
         for (std::size_t ci = 0; ci < cs.size(); ++ci) {
           int ok = 0, n = 0;
           for (int k = 0; k < runs; ++k) {
-            std::mt19937 rng(7000U + static_cast<unsigned>(k));
+            std::mt19937 rng(seed_base + static_cast<unsigned>(k));
             const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
             const sim::PushFrom from = k % 2 == 0 ? dir.first : dir.second;
             const std::string path = csv.empty() ? std::string() : csv + "_" + std::to_string(ci) + "_" + std::to_string(k) + ".csv";
@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
   std::snprintf(b, sizeof b, "Took %.0f s wall clock on this machine.", wall);
   rep.line(b);
   if (!readme.empty()) {
-    if (runs >= 20 && !quick && only_energies.empty() && only_config.empty() && g_overrides.empty()) replace_block(readme, rep.md.str());
+    if (runs >= 20 && !quick && only_energies.empty() && only_config.empty() && g_overrides.empty() && seed_base == 7000)
+      replace_block(readme, rep.md.str());
     else std::fprintf(stderr, "push_experiments: --readme needs >= 20 runs and no --quick; not rewritten\n");
   }
   return 0;

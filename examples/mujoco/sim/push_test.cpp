@@ -24,6 +24,22 @@ constexpr double g0 = 9.80665;
 constexpr double pi = 3.14159265358979323846;
 }  // namespace
 
+StabilizerSetup ankle_stabilizer() {
+  StabilizerSetup s;
+  s.ankle = true;
+  return s;
+}
+StabilizerSetup thesis_stabilizer() {
+  StabilizerSetup s = ankle_stabilizer();
+  s.hip = true;
+  return s;
+}
+StabilizerSetup recommended_stabilizer() {
+  StabilizerSetup s = thesis_stabilizer();
+  s.capture = true;
+  return s;
+}
+
 double push_release_angle_rad(double energy_J, const PendulumParams& p) {
   for (std::size_t i = 0; i < thesis_push_energies_J.size(); ++i)
     if (std::abs(energy_J - thesis_push_energies_J[i]) < 1e-9) return thesis_push_angles_deg[i] * pi / 180.0;

@@ -24,6 +24,13 @@ double push_release_angle_rad(double energy_J, const PendulumParams& p = {});
 /// Time from release to the vertical, s: sqrt(L/g)·K(sin(θ/2)).
 double pendulum_swing_time_s(double angle_rad, const PendulumParams& p = {});
 
+/// The push test's configurations (the stabilisers at their defaults):
+/// the ankle strategy, ankle + hip (the thesis'), and the recommended one,
+/// ankle + hip + capture-point stepping.
+StabilizerSetup ankle_stabilizer();
+StabilizerSetup thesis_stabilizer();
+StabilizerSetup recommended_stabilizer();
+
 struct PushOutcome {
   bool hit = false;        ///< the bob touched the robot
   bool survived = false;   ///< hit, and no fall within survive_s after it
