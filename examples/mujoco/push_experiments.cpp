@@ -1,0 +1,222 @@
+// The push test of thesis §8.3 with the walker's stabilisers
+// (legkit/stabilize/): the FUmanoid walking in place and forward is hit by
+// the 1.5 m, 250 g pendulum at the thesis' energies (1.0, 1.5, 2.5, 3.5 J)
+// and beyond (4.5, 5.5 J), from the left and the right (alternating), the
+// impact phase uniform over the gait cycle (seeded: run k uses seed 7000 + k,
+// the same pushes for every configuration); survival = no fall within 3 s.
+//
+//   push_experiments [--runs N] [--quick] [--frontback] [--readme FILE]
+//                    [--energy E]... [--config PREFIX] [--verbose] [--csv PREFIX] [--set NAME=VALUE]...
+//
+// --runs: pushes per cell (default 20); --quick: 4 pushes, energies 2.5 and
+// 3.5 J only; --frontback: also pushes from the front and the back;
+// --readme: replace the block between <!-- push_experiments:begin --> and
+// <!-- push_experiments:end --> in FILE with the tables (only at >= 20 runs);
+// --energy, --config (name prefix), --verbose (each push on stderr), --csv
+// PREFIX (each run's harness CSV), --set NAME=VALUE (a stabiliser parameter,
+// see apply_overrides), --seed-base S (push k: seed S + k; tune on other
+// seeds than the table's 7000): for tuning.
+#include "push_test.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sim = legkit::sim;
+
+namespace {
+
+struct Config {
+  const char* name;
+  std::optional<sim::StabilizerSetup> stabilizer;
+};
+
+/// The configurations compared; "best" is the recommended default of the README.
+/// --set NAME=VALUE overrides (for tuning; the README table uses the defaults).
+std::vector<std::pair<std::string, double>> g_overrides;
+
+void apply_overrides(sim::StabilizerSetup& s) {
+  for (const auto& [k, v] : g_overrides) {
+    if (k == "kp") s.ankle_params.pd.kp = s.hip_params.pd.kp = v;
+    else if (k == "kd") s.ankle_params.pd.kd = s.hip_params.pd.kd = v;
+    else if (k == "dead_band") s.ankle_params.pd.dead_band = s.hip_params.pd.dead_band = v;
+    else if (k == "nominal_rate") s.ankle_params.pd.nominal_rate = s.hip_params.pd.nominal_rate = v;
+    else if (k == "threshold") s.ankle_params.threshold_rad = s.hip_params.threshold_rad = v;
+    else if (k == "ratio") s.hip_params.ratio = v;
+    else if (k == "max_hip") s.hip_params.max_hip_rad = v;
+    else if (k == "hold") s.hip_params.hold_step = v != 0.0;
+    else if (k == "cap_gain") s.capture_params.step_gain = v;
+    else if (k == "cap_db") s.capture_params.dead_band_m = v;
+    else if (k == "cap_max") s.capture_params.max_step_m = v;
+    else if (k == "cap_rate") s.capture_params.max_rate_m_s = v;
+    else if (k == "cap_tau") s.capture_params.return_tau_s = v;
+    else if (k == "cap_cop") s.capture_params.cop_weight = v;
+    else if (k == "v") s.v_feet = v != 0.0;
+    else if (k == "spread") s.v_params.spread_rad = v;
+    else std::fprintf(stderr, "push_experiments: unknown --set %s\n", k.c_str());
+  }
+}
+
+std::vector<Config> configs() {
+  sim::StabilizerSetup ankle = sim::ankle_stabilizer();
+  sim::StabilizerSetup thesis = sim::thesis_stabilizer();
+  sim::StabilizerSetup best = sim::recommended_stabilizer();
+  apply_overrides(ankle);
+  apply_overrides(thesis);
+  apply_overrides(best);
+  return {{"none", std::nullopt}, {"ankle", ankle}, {"ankle + hip (thesis)", thesis}, {"best: ankle + hip + capture point", best}};
+}
+
+struct Report {
+  std::ostringstream md;
+  void line(const std::string& s = "") {
+    std::printf("%s\n", s.c_str());
+    std::fflush(stdout);
+    md << s << "\n";
+  }
+};
+
+std::string pct(int ok, int n) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%d %% (%d/%d)", n ? (100 * ok + n / 2) / n : 0, ok, n);
+  return b;
+}
+
+void replace_block(const std::string& file, const std::string& text) {
+  std::ifstream in(file);
+  if (!in) {
+    std::fprintf(stderr, "push_experiments: cannot read %s\n", file.c_str());
+    return;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  const std::string b = "<!-- push_experiments:begin -->", e = "<!-- push_experiments:end -->";
+  const auto i = s.find(b), j = s.find(e);
+  if (i == std::string::npos || j == std::string::npos || j < i) {
+    std::fprintf(stderr, "push_experiments: %s has no %s ... %s block\n", file.c_str(), b.c_str(), e.c_str());
+    return;
+  }
+  s = s.substr(0, i + b.size()) + "\n" + text + s.substr(j);
+  std::ofstream(file) << s;
+  std::printf("README block rewritten in %s\n", file.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 20;
+  bool quick = false, frontback = false, verbose = false;
+  std::vector<double> only_energies;
+  std::string only_config, csv;
+  unsigned seed_base = 7000;
+  std::string readme;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    else if (std::strcmp(argv[i], "--frontback") == 0) frontback = true;
+    else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
+    else if (std::strcmp(argv[i], "--seed-base") == 0 && i + 1 < argc) seed_base = static_cast<unsigned>(std::atoi(argv[++i]));
+    else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
+    else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) return 2;
+      g_overrides.emplace_back(kv.substr(0, eq), std::atof(kv.c_str() + eq + 1));
+    }
+    else if (std::strcmp(argv[i], "--energy") == 0 && i + 1 < argc) only_energies.push_back(std::atof(argv[++i]));
+    else if (std::strcmp(argv[i], "--config") == 0 && i + 1 < argc) only_config = argv[++i];
+    else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) readme = argv[++i];
+    else {
+      std::fprintf(stderr, "usage: %s [--runs N] [--quick] [--frontback] [--readme FILE]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (quick) runs = 4;
+  std::vector<double> energies = quick ? std::vector<double>{2.5, 3.5} : std::vector<double>{1.0, 1.5, 2.5, 3.5, 4.5, 5.5};
+  if (!only_energies.empty()) energies = only_energies;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Config> cs = configs();
+  if (!only_config.empty()) std::erase_if(cs, [&](const Config& c) { return std::string(c.name).find(only_config) != 0; });
+  Report rep;
+  rep.line("Regenerated by `build/release/examples/mujoco/push_experiments" + std::string(frontback ? " --frontback" : "") +
+           " --readme README.md`; " + std::to_string(runs) +
+           " pushes per cell, alternately from the left and the right, the impact phase uniform over the gait cycle "
+           "(push k: seed 7000 + k, the same pushes for every configuration); survival = no fall within 3 s after the impact. "
+           "Energies measured at impact in the simulation (mean over the cell's pushes).");
+  std::vector<std::pair<sim::PushFrom, sim::PushFrom>> directions{{sim::PushFrom::left, sim::PushFrom::right}};
+  if (frontback) directions.push_back({sim::PushFrom::front, sim::PushFrom::back});
+  for (const auto& dir : directions) {
+    for (const sim::PushGait g : {sim::PushGait::in_place, sim::PushGait::forward}) {
+      rep.line();
+      rep.line(std::string("**Pushes from the ") + sim::to_string(dir.first) + " and the " + sim::to_string(dir.second) +
+               ", walking " + sim::to_string(g) +
+               (g == sim::PushGait::forward ? " (0.12 m/s, 30 mm steps at 4 steps/s)" : "") + "**");
+      rep.line();
+      std::string head = "| energy (thesis) | measured |", sep = "|---|---|";
+      for (const Config& c : cs) {
+        head += std::string(" ") + c.name + " |";
+        sep += "---|";
+      }
+      if (dir.first == sim::PushFrom::left) {
+        head += " thesis (10 pushes, half with the hip strategy) |";
+        sep += "---|";
+      }
+      rep.line(head);
+      rep.line(sep);
+      std::vector<sim::PushTest> tests;
+      for (const Config& c : cs) {
+        tests.emplace_back(g, c.stabilizer);
+        if (!tests.back().baseline_walks()) std::fprintf(stderr, "push_experiments: %s does not walk %s without a push\n", c.name, sim::to_string(g));
+      }
+      for (const double E : energies) {
+        std::string row;
+        double e_sum = 0.0;
+        int e_n = 0;
+        for (std::size_t ci = 0; ci < cs.size(); ++ci) {
+          int ok = 0, n = 0;
+          for (int k = 0; k < runs; ++k) {
+            std::mt19937 rng(seed_base + static_cast<unsigned>(k));
+            const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+            const sim::PushFrom from = k % 2 == 0 ? dir.first : dir.second;
+            const std::string path = csv.empty() ? std::string() : csv + "_" + std::to_string(ci) + "_" + std::to_string(k) + ".csv";
+            const sim::PushOutcome o = tests[ci].push(E, from, phase, nullptr, path);
+            if (verbose)
+              std::fprintf(stderr, "%s %s %.1f J from %s phase %.2f: hit %d E %.2f J at %.2f s, %s (fall %.2f s)\n", cs[ci].name,
+                           sim::to_string(g), E, sim::to_string(from), o.phase, int(o.hit), o.energy_J, o.impact_s,
+                           o.survived ? "survived" : "FELL", o.fall_s);
+            ++n;
+            ok += o.survived ? 1 : 0;
+            if (o.hit) {
+              e_sum += o.energy_J;
+              ++e_n;
+            }
+          }
+          row += " " + pct(ok, n) + " |";
+        }
+        char lead[96];
+        std::snprintf(lead, sizeof lead, "| %.1f J | %.2f J |", E, e_n ? e_sum / e_n : 0.0);
+        std::string thesis;
+        if (dir.first == sim::PushFrom::left)
+          thesis = E == 3.5 ? " 10 % without, 60 % with the hip strategy |" : " — |";
+        rep.line(lead + row + thesis);
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.line();
+  char b[160];
+  std::snprintf(b, sizeof b, "Took %.0f s wall clock on this machine.", wall);
+  rep.line(b);
+  if (!readme.empty()) {
+    if (runs >= 20 && !quick && only_energies.empty() && only_config.empty() && g_overrides.empty() && seed_base == 7000)
+      replace_block(readme, rep.md.str());
+    else std::fprintf(stderr, "push_experiments: --readme needs >= 20 runs and no --quick; not rewritten\n");
+  }
+  return 0;
+}

@@ -1,0 +1,171 @@
+// Ankle strategy (thesis §6.5.3): the support foot's normalised lateral load
+// difference into a PD controller that rolls that foot's ankle (FOOT_ROLL)
+// against the tipping, up to a threshold (beyond it: hip_strategy.hpp).
+#pragma once
+
+#include "legkit/stabilize/support_foot_load.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace legkit::stabilize {
+
+/// The PD law both coronal strategies share: u = kp·e + kd·ė, e the support
+/// foot's d / Σp minus its nominal value at this point of the step, beyond a
+/// dead band; ė low-passed. The nominal profile is learned while walking: the
+/// gait itself rolls the load across the sole every step (in the MuJoCo
+/// FUmanoid from the outer edge at touchdown, d / Σp ≈ ±0.95, to the inner
+/// one), so only the deviation from it is a disturbance.
+template <class Scalar_> struct LoadPdParams {
+  /// rad per unit of d / Σp (1: all load on one edge). Assumed, tuned in the
+  /// MuJoCo push test (examples/mujoco/push_experiments); tune on the robot.
+  Scalar_ kp = Scalar_(0.3);
+  /// rad·s per unit of d / Σp per second. Assumed, tuned as kp.
+  Scalar_ kd = Scalar_(0.01);
+  /// |e| below this is the gait's own step-to-step variation, not a push (assumed: 0.15).
+  Scalar_ dead_band = Scalar_(0.15);
+  /// Time constant of the derivative's low-pass, s (assumed: two 100 Hz frames).
+  Scalar_ derivative_tau_s = Scalar_(0.02);
+  /// How fast the nominal profile follows the measured one, per frame in a
+  /// bin, [0, 1] (assumed: 0.2, about 90 % learned after the slow start; 0: no
+  /// nominal, e = d / Σp).
+  Scalar_ nominal_rate = Scalar_(0.2);
+  /// Frames a bin of the profile must have seen before it is trusted (assumed:
+  /// 10, about four steps at 4 steps/s and 100 frames/s); until then e = 0.
+  std::uint32_t nominal_min_frames = 10;
+
+  [[nodiscard]] ConfigCheck check() const noexcept {
+    legkit::detail::ConfigChecker c;
+    c.bounded(kp, 1e3, "kp").bounded(kd, 1e3, "kd").bounded(dead_band, 1.0, "dead_band")
+        .require(kp >= Scalar_(0) && kd >= Scalar_(0), ConfigError::negative, "kp/kd")
+        .require(dead_band >= Scalar_(0) && dead_band < Scalar_(2), ConfigError::out_of_range, "dead_band")
+        .magnitude(derivative_tau_s, 1e-6, 1e3, "derivative_tau_s")
+        .bounded(nominal_rate, 1.0, "nominal_rate")
+        .require(nominal_rate >= Scalar_(0) && nominal_rate <= Scalar_(1), ConfigError::out_of_range, "nominal_rate");
+    return c.result();
+  }
+};
+
+namespace detail {
+template <class Scalar_> class LoadPd {
+ public:
+  static constexpr std::size_t bins = 10;  ///< of the step's progress, per support side
+
+  /// u for this frame: support foot, its d / Σp (finite), the step's progress
+  /// u ∈ [0, 1], dt_s since the last frame (0: no derivative this frame).
+  Scalar_ update(const LoadPdParams<Scalar_>& p, Side support, Scalar_ d_norm, Scalar_ progress, Scalar_ dt_s) noexcept {
+    Scalar_ dev = d_norm;
+    if (p.nominal_rate > Scalar_(0)) {
+      const Scalar_ x = std::isfinite(progress) ? std::clamp(progress, Scalar_(0), Scalar_(1)) : Scalar_(0);
+      const std::size_t b = std::min(bins - 1, static_cast<std::size_t>(x * Scalar_(bins)));
+      Scalar_& n = nominal_[side_index(support)][b];
+      std::uint32_t& seen = seen_[side_index(support)][b];
+      const bool trusted = seen >= p.nominal_min_frames;
+      dev = trusted ? d_norm - n : Scalar_(0);
+      if (!trusted || std::abs(dev) <= Scalar_(2) * p.dead_band) {  // a push does not teach the profile
+        n = legkit::detail::flush_subnormal(n + p.nominal_rate * (d_norm - n));
+        if (seen < 0xFFFFFFFFU) ++seen;
+      }
+    }
+    const Scalar_ a = std::abs(dev);
+    const Scalar_ e = a <= p.dead_band ? Scalar_(0) : std::copysign(a - p.dead_band, dev);
+    if (!have_ || support != side_ || !(dt_s > Scalar_(0))) {
+      rate_ = have_ && support == side_ ? rate_ : Scalar_(0);
+    } else {
+      const Scalar_ raw = (e - e_prev_) / dt_s;
+      const Scalar_ k = dt_s / (p.derivative_tau_s + dt_s);
+      rate_ = legkit::detail::flush_subnormal(rate_ + k * (raw - rate_));
+    }
+    have_ = true;
+    side_ = support;
+    e_prev_ = e;
+    return p.kp * e + p.kd * rate_;
+  }
+  /// Forget the derivative (a gap in the input), keep the learned profile.
+  void restart() noexcept {
+    have_ = false;
+    rate_ = e_prev_ = Scalar_(0);
+  }
+  void reset() noexcept { *this = LoadPd{}; }
+
+ private:
+  bool have_ = false;
+  Side side_ = Side::left;
+  Scalar_ e_prev_ = Scalar_(0), rate_ = Scalar_(0);
+  std::array<std::array<Scalar_, bins>, 2> nominal_{};
+  std::array<std::array<std::uint32_t, bins>, 2> seen_{};
+};
+}  // namespace detail
+
+template <class Scalar_> struct AnkleStrategyParams {
+  SupportLoadParams<Scalar_> load{};
+  LoadPdParams<Scalar_> pd{};
+  /// Largest ankle roll correction, rad; beyond it the hip strategy takes over
+  /// (thesis §6.5.3 names the threshold without a value; assumed 0.1 rad, tune on the robot).
+  Scalar_ threshold_rad = Scalar_(0.1);
+
+  [[nodiscard]] ConfigCheck check() const noexcept {
+    ConfigCheck r = load.check();
+    if (r.ok()) r = pd.check();
+    if (!r.ok()) return r;
+    legkit::detail::ConfigChecker c;
+    c.bounded(threshold_rad, 1.0, "threshold_rad").require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad");
+    return c.result();
+  }
+};
+
+/// Adds to the support leg's ankle_roll_rad: +clamp(u, ±threshold), u the PD
+/// of the deviation of d / Σp. Sign: load on the foot's left edge (d > 0, the
+/// robot tipping to its left over that edge) gives a positive roll about the
+/// torso's +x: the foot turns its lifted right edge down against the ground,
+/// which turns the leg and the body above it back to the right (in MuJoCo the
+/// opposite sign made every push worse).
+/// Neutral (nothing added) while not walking, without support load, on
+/// non-finite cells (derivative restarted) and with invalid parameters; status() says why.
+template <class Scalar_> class AnkleStrategy {
+ public:
+  using Scalar = Scalar_;
+  using Params = AnkleStrategyParams<Scalar_>;
+  AnkleStrategy() noexcept = default;
+  explicit AnkleStrategy(const Params& p) noexcept : params_(p), config_(p.check()) {}
+
+  void update(const gait::StabilizerInput<Scalar>& in, gait::StabilizerOutput<Scalar>& out) noexcept {
+    if (!config_.ok()) {
+      status_ = StabilizerStatus::invalid_config;
+      return;
+    }
+    if (!stabilising_state(in.state)) {
+      pd_.restart();
+      status_ = StabilizerStatus::inactive;
+      return;
+    }
+    const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
+    if (!load.ok() || !std::isfinite(in.dt_s)) {
+      pd_.restart();
+      status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
+      return;
+    }
+    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
+    out.leg[side_index(load.side)].ankle_roll_rad += std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
+    status_ = StabilizerStatus::ok;
+  }
+  void reset() noexcept {
+    pd_.reset();
+    status_ = StabilizerStatus::inactive;
+  }
+  [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
+  [[nodiscard]] ConfigCheck config() const noexcept { return config_; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+
+ private:
+  Params params_{};
+  ConfigCheck config_ = Params{}.check();
+  detail::LoadPd<Scalar> pd_{};
+  StabilizerStatus status_ = StabilizerStatus::inactive;
+};
+
+static_assert(gait::Stabilizer<AnkleStrategy<double>>);
+
+}  // namespace legkit::stabilize
