@@ -2,7 +2,7 @@
 // cycled configurations: FK to the sole, the 6×N Jacobian, CoM, CoM Jacobian
 // and numeric IK from a warm seed; plus a scaling sweep over revolute chains.
 #include "support/chains.hpp"
-#include "support/kdl_bridge.hpp"
+#include "support/kdl_minimal.hpp"
 
 #include "legkit/chain/numeric_ik.hpp"
 
@@ -111,7 +111,7 @@ void BM_NumericIkUnreachable(benchmark::State& state) {
 
 template <class Chain_> void BM_KdlFk(benchmark::State& state) {
   const Model<Chain_, double> model(geometry_of<Chain_>());
-  const KdlChain kdl = make_kdl_chain(model);
+  const KdlChain kdl = make_kdl_minimal_chain(model);
   KDL::ChainFkSolverPos_recursive solver(kdl.chain);
   std::vector<KDL::JntArray> qs;
   for (const auto& q : configurations(model)) qs.push_back(kdl.expand(q));
@@ -126,7 +126,7 @@ template <class Chain_> void BM_KdlFk(benchmark::State& state) {
 
 template <class Chain_> void BM_KdlJacobian(benchmark::State& state) {
   const Model<Chain_, double> model(geometry_of<Chain_>());
-  const KdlChain kdl = make_kdl_chain(model);
+  const KdlChain kdl = make_kdl_minimal_chain(model);
   KDL::ChainJntToJacSolver solver(kdl.chain);
   KDL::Jacobian J(kdl.chain.getNrOfJoints());
   std::vector<KDL::JntArray> qs;
@@ -145,7 +145,7 @@ template <class Chain_> void BM_KdlJacobian(benchmark::State& state) {
 template <class Chain_> void BM_KdlLmaIk(benchmark::State& state) {
   const Model<Chain_, double> model(geometry_of<Chain_>());
   Data<Chain_, double> data;
-  const KdlChain kdl = make_kdl_chain(model);
+  const KdlChain kdl = make_kdl_minimal_chain(model);
   // Unit weights and eps 1e-6: KDL stops when |(dp, dr)| < 1e-6, the same
   // 1e-6 m / 1e-6 rad that legkit's default IkOptions ask for.
   const Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
