@@ -1,15 +1,28 @@
-// Kinematics core against KDL, in one run on the same chains and the same 64
-// cycled configurations: FK to the sole, the 6×N Jacobian, CoM, CoM Jacobian
-// and numeric IK from a warm seed; plus a scaling sweep over revolute chains.
+// Kinematics core, in one run on the same legs and the same 64 cycled
+// configurations: FK to the sole, the 6×N Jacobian, CoM and CoM + CoM
+// Jacobian of the FUmanoid and OP3 (left) legs by legkit, by the hand-written
+// baselines (bench/handwritten_*.hpp: the limit of code written for one leg)
+// and, for FK and Jacobian, by KDL on its minimal chains (support/kdl_minimal.hpp);
+// numeric IK from a warm seed against KDL's LMA; a scaling sweep over
+// revolute chains. The load average is printed into the benchmark context
+// (and each kinematics benchmark's "load" counter), since the figures are
+// only comparable as ratios within one run on this shared machine.
+#include "handwritten_fumanoid.hpp"
+#include "handwritten_op3.hpp"
+
 #include "support/chains.hpp"
 #include "support/kdl_minimal.hpp"
 
 #include "legkit/chain/numeric_ik.hpp"
+#include "legkit/robots/op3.hpp"
 
 #include <benchmark/benchmark.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+
+#include <cstdio>
+#include <cstdlib>
 
 using namespace legkit;
 using namespace legkit::testing;
@@ -18,15 +31,36 @@ namespace {
 
 constexpr int kConfigs = 64;
 
+/// The 1-minute load average, or -1 where getloadavg() fails.
+double load_average() {
+  double load[1] = {-1.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+/// The load at start-up, in the context every output format prints.
+const bool load_in_context = [] {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", load_average());
+  benchmark::AddCustomContext("load_average_1min", text);
+  return true;
+}();
+
+using Op3Leg = op3::LegChain;
+
 template <class Chain_> const ChainGeometry<Chain_, double>& geometry_of();
 template <> const ChainGeometry<FumanoidLeg, double>& geometry_of<FumanoidLeg>() {
   static const auto g = fumanoid::leg_geometry<double>(fumanoid::Side::left);
   return g;
 }
-template <> const ChainGeometry<SixDofLeg, double>& geometry_of<SixDofLeg>() {
-  static const auto g = six_dof_leg_geometry();
+template <> const ChainGeometry<Op3Leg, double>& geometry_of<Op3Leg>() {
+  static const auto g = op3::leg_geometry<double>(op3::Side::left);
   return g;
 }
+
+/// The hand-written baseline of each reference leg.
+template <class Chain_, class S> struct Handwritten;
+template <class S> struct Handwritten<FumanoidLeg, S> { using type = bench::HandwrittenFumanoidLeg<S>; };
+template <class S> struct Handwritten<Op3Leg, S> { using type = bench::HandwrittenOp3Leg<S>; };
 
 template <class Chain_, class S> std::vector<Vec<S, Chain_::dof>> configurations(const Model<Chain_, S>& m) {
   std::mt19937 rng(64);
@@ -53,11 +87,46 @@ void run_operation(benchmark::State& state, const Model<Chain_, S>& model,
     if constexpr (op == kComJacobian) benchmark::DoNotOptimize(com_jacobian(model, data, q, J_com).data());
     benchmark::ClobberMemory();
   }
+  state.counters["load"] = load_average();
 }
 
 template <Op op, class Chain_, class S> void BM_Operation(benchmark::State& state) {
   const Model<Chain_, S> model(geometry_of<Chain_>());
   run_operation<op>(state, model, configurations(model));
+}
+
+/// The same operation by the hand-written baseline, same configurations.
+template <Op op, class Chain_, class S> void BM_Handwritten(benchmark::State& state) {
+  const Model<Chain_, S> model(geometry_of<Chain_>());
+  typename Handwritten<Chain_, S>::type hand(model);
+  if (!hand.structure()) state.SkipWithError("the baseline does not fit this leg");
+  const auto qs = configurations(model);
+  Mat<S, 6, Chain_::dof> J;
+  Mat<S, 3, Chain_::dof> J_com;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& q = qs[i++ % qs.size()];
+    if constexpr (op == kFk) {
+      const Pose<S> X = hand.fk(q);
+      benchmark::DoNotOptimize(X);
+    }
+    if constexpr (op == kJacobian) {
+      const Pose<S> X = hand.jacobian(q, J);
+      benchmark::DoNotOptimize(X);
+      benchmark::DoNotOptimize(J.data());
+    }
+    if constexpr (op == kCom) {
+      const Vec3<S> c = hand.com(q);
+      benchmark::DoNotOptimize(c);
+    }
+    if constexpr (op == kComJacobian) {
+      const Vec3<S> c = hand.com_jacobian(q, J_com);
+      benchmark::DoNotOptimize(c);
+      benchmark::DoNotOptimize(J_com.data());
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["load"] = load_average();
 }
 
 /// Warm seed: the target is FK(q), the seed q moved by 0.05 rad per joint
@@ -122,6 +191,7 @@ template <class Chain_> void BM_KdlFk(benchmark::State& state) {
     benchmark::DoNotOptimize(F.p.data);
     benchmark::ClobberMemory();
   }
+  state.counters["load"] = load_average();
 }
 
 template <class Chain_> void BM_KdlJacobian(benchmark::State& state) {
@@ -137,11 +207,12 @@ template <class Chain_> void BM_KdlJacobian(benchmark::State& state) {
     benchmark::DoNotOptimize(J.data.data());
     benchmark::ClobberMemory();
   }
+  state.counters["load"] = load_average();
 }
 
 /// KDL's Levenberg-Marquardt IK, same targets and warm seeds. On the FUmanoid
 /// chain KDL sees 9 independent joints (it cannot keep a parallelogram's
-/// coupling); on the 6-DoF leg the chains are identical.
+/// coupling); on the OP3 leg the chains are identical.
 template <class Chain_> void BM_KdlLmaIk(benchmark::State& state) {
   const Model<Chain_, double> model(geometry_of<Chain_>());
   Data<Chain_, double> data;
@@ -181,26 +252,33 @@ template <std::size_t N, Op op> void BM_Scaling(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_Operation<kFk, FumanoidLeg, double>)->Name("Chain/Fk/fumanoid/double");
-BENCHMARK(BM_Operation<kFk, FumanoidLeg, float>)->Name("Chain/Fk/fumanoid/float");
-BENCHMARK(BM_KdlFk<FumanoidLeg>)->Name("Chain/Fk/fumanoid/KDL");
-BENCHMARK(BM_Operation<kJacobian, FumanoidLeg, double>)->Name("Chain/Jacobian/fumanoid/double");
-BENCHMARK(BM_Operation<kJacobian, FumanoidLeg, float>)->Name("Chain/Jacobian/fumanoid/float");
-BENCHMARK(BM_KdlJacobian<FumanoidLeg>)->Name("Chain/Jacobian/fumanoid/KDL");
-BENCHMARK(BM_Operation<kCom, FumanoidLeg, double>)->Name("Chain/Com/fumanoid/double");
-BENCHMARK(BM_Operation<kCom, FumanoidLeg, float>)->Name("Chain/Com/fumanoid/float");
-BENCHMARK(BM_Operation<kComJacobian, FumanoidLeg, double>)->Name("Chain/ComJacobian/fumanoid/double");
-BENCHMARK(BM_Operation<kComJacobian, FumanoidLeg, float>)->Name("Chain/ComJacobian/fumanoid/float");
-BENCHMARK(BM_NumericIk<FumanoidLeg, double>)->Name("Chain/NumericIk/fumanoid/double");
-BENCHMARK(BM_NumericIk<FumanoidLeg, float>)->Name("Chain/NumericIk/fumanoid/float");
-BENCHMARK(BM_KdlLmaIk<FumanoidLeg>)->Name("Chain/NumericIk/fumanoid/KDL_LMA");
+// Kinematics core: Chain/<operation>/<leg>/<implementation>/<scalar>.
+#define LEGKIT_BENCH_LEG(Leg, name)                                                                             \
+  BENCHMARK(BM_Operation<kFk, Leg, double>)->Name("Chain/Fk/" name "/legkit/double");                          \
+  BENCHMARK(BM_Handwritten<kFk, Leg, double>)->Name("Chain/Fk/" name "/hand/double");                          \
+  BENCHMARK(BM_KdlFk<Leg>)->Name("Chain/Fk/" name "/KDL/double");                                               \
+  BENCHMARK(BM_Operation<kFk, Leg, float>)->Name("Chain/Fk/" name "/legkit/float");                            \
+  BENCHMARK(BM_Handwritten<kFk, Leg, float>)->Name("Chain/Fk/" name "/hand/float");                            \
+  BENCHMARK(BM_Operation<kJacobian, Leg, double>)->Name("Chain/Jacobian/" name "/legkit/double");              \
+  BENCHMARK(BM_Handwritten<kJacobian, Leg, double>)->Name("Chain/Jacobian/" name "/hand/double");              \
+  BENCHMARK(BM_KdlJacobian<Leg>)->Name("Chain/Jacobian/" name "/KDL/double");                                   \
+  BENCHMARK(BM_Operation<kJacobian, Leg, float>)->Name("Chain/Jacobian/" name "/legkit/float");                \
+  BENCHMARK(BM_Handwritten<kJacobian, Leg, float>)->Name("Chain/Jacobian/" name "/hand/float");                \
+  BENCHMARK(BM_Operation<kCom, Leg, double>)->Name("Chain/Com/" name "/legkit/double");                        \
+  BENCHMARK(BM_Handwritten<kCom, Leg, double>)->Name("Chain/Com/" name "/hand/double");                        \
+  BENCHMARK(BM_Operation<kCom, Leg, float>)->Name("Chain/Com/" name "/legkit/float");                          \
+  BENCHMARK(BM_Handwritten<kCom, Leg, float>)->Name("Chain/Com/" name "/hand/float");                          \
+  BENCHMARK(BM_Operation<kComJacobian, Leg, double>)->Name("Chain/ComJacobian/" name "/legkit/double");        \
+  BENCHMARK(BM_Handwritten<kComJacobian, Leg, double>)->Name("Chain/ComJacobian/" name "/hand/double");        \
+  BENCHMARK(BM_Operation<kComJacobian, Leg, float>)->Name("Chain/ComJacobian/" name "/legkit/float");          \
+  BENCHMARK(BM_Handwritten<kComJacobian, Leg, float>)->Name("Chain/ComJacobian/" name "/hand/float");          \
+  BENCHMARK(BM_NumericIk<Leg, double>)->Name("Chain/NumericIk/" name "/legkit/double");                        \
+  BENCHMARK(BM_NumericIk<Leg, float>)->Name("Chain/NumericIk/" name "/legkit/float");                          \
+  BENCHMARK(BM_KdlLmaIk<Leg>)->Name("Chain/NumericIk/" name "/KDL_LMA/double")
+
+LEGKIT_BENCH_LEG(FumanoidLeg, "fumanoid");
+LEGKIT_BENCH_LEG(Op3Leg, "op3");
 BENCHMARK(BM_NumericIkUnreachable)->Name("Chain/NumericIk/fumanoid/unreachable/double");
-BENCHMARK(BM_Operation<kFk, SixDofLeg, double>)->Name("Chain/Fk/sixdof/double");
-BENCHMARK(BM_KdlFk<SixDofLeg>)->Name("Chain/Fk/sixdof/KDL");
-BENCHMARK(BM_Operation<kJacobian, SixDofLeg, double>)->Name("Chain/Jacobian/sixdof/double");
-BENCHMARK(BM_KdlJacobian<SixDofLeg>)->Name("Chain/Jacobian/sixdof/KDL");
-BENCHMARK(BM_NumericIk<SixDofLeg, double>)->Name("Chain/NumericIk/sixdof/double");
-BENCHMARK(BM_KdlLmaIk<SixDofLeg>)->Name("Chain/NumericIk/sixdof/KDL_LMA");
 BENCHMARK(BM_Scaling<6, kFk>)->Name("Chain/Scaling/Fk/6");
 BENCHMARK(BM_Scaling<12, kFk>)->Name("Chain/Scaling/Fk/12");
 BENCHMARK(BM_Scaling<24, kFk>)->Name("Chain/Scaling/Fk/24");
