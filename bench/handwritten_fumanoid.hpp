@@ -61,15 +61,25 @@ template <class S> class HandwrittenFumanoidLeg {
 
   Pose<S> jacobian(const Q& q, Mat<S, 6, 7>& J) noexcept {
     frames(q);
-    const Vec3<S> ez(S(0), S(0), S(1));
     const Vec3<S> r0 = tip_ - hip_, r1 = tip_ - p1_, r5 = tip_ - p5_;
-    J.col(0) << -r0.y(), r0.x(), S(0), ez;
-    J.col(1) << x0_.cross(r1), x0_;
-    J.col(2) << y2_.cross(r1), y2_;
-    J.col(3) << y2_.cross(p3_ - p1_), Vec3<S>::Zero();
-    J.col(4) << y2_.cross(p5_ - p4_), Vec3<S>::Zero();
-    J.col(5) << y2_.cross(r5), y2_;
-    J.col(6) << x6_.cross(r5), x6_;
+    const auto lin = [&J](int k) { return J.template block<3, 1>(0, k); };
+    const auto ang = [&J](int k) { return J.template block<3, 1>(3, k); };
+    J(0, 0) = -r0.y();
+    J(1, 0) = r0.x();
+    J(2, 0) = S(0);
+    ang(0) = ez();
+    lin(1) = x0_.cross(r1);
+    ang(1) = x0_;
+    lin(2) = y2_.cross(r1);
+    ang(2) = y2_;
+    lin(3) = y2_.cross(p3_ - p1_);
+    ang(3).setZero();
+    lin(4) = y2_.cross(p5_ - p4_);
+    ang(4).setZero();
+    lin(5) = y2_.cross(r5);
+    ang(5) = y2_;
+    lin(6) = x6_.cross(r5);
+    ang(6) = x6_;
     return Pose<S>{rotation(x7_, y7_, z7_), tip_};
   }
 

@@ -52,12 +52,22 @@ template <class S> class HandwrittenOp3Leg {
   Pose<S> jacobian(const Q& q, Mat<S, 6, 6>& J) noexcept {
     frames(q);
     const Vec3<S> r0 = tip_ - hip_;
-    J.col(0) << r0.y(), -r0.x(), S(0), S(0), S(0), S(-1);  // axis −z
-    J.col(1) << (tip_ - p1_).cross(x0_), -x0_;              // axis −x0
-    J.col(2) << y1_.cross(tip_ - p2_), y1_;
-    J.col(3) << y1_.cross(tip_ - p3_), y1_;
-    J.col(4) << (tip_ - p4_).cross(y1_), -y1_;  // axis −y
-    J.col(5) << x4_.cross(tip_ - p5_), x4_;
+    const auto lin = [&J](int k) { return J.template block<3, 1>(0, k); };
+    const auto ang = [&J](int k) { return J.template block<3, 1>(3, k); };
+    J(0, 0) = r0.y();  // axis −z
+    J(1, 0) = -r0.x();
+    J(2, 0) = S(0);
+    ang(0) = -ez();
+    lin(1) = (tip_ - p1_).cross(x0_);  // axis −x0
+    ang(1) = -x0_;
+    lin(2) = y1_.cross(tip_ - p2_);
+    ang(2) = y1_;
+    lin(3) = y1_.cross(tip_ - p3_);
+    ang(3) = y1_;
+    lin(4) = (tip_ - p4_).cross(y1_);  // axis −y1
+    ang(4) = -y1_;
+    lin(5) = x4_.cross(tip_ - p5_);
+    ang(5) = x4_;
     return tip();
   }
 
