@@ -25,6 +25,7 @@
 
 // ik
 #include "legkit/ik/fumanoid_leg_ik.hpp"
+#include "legkit/ik/leg_ik.hpp"
 #include "legkit/ik/leg_ik_result.hpp"
 #include "legkit/ik/newton_refine.hpp"
 #include "legkit/ik/six_dof_leg_ik.hpp"

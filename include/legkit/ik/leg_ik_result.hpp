@@ -12,7 +12,8 @@ enum class LegIkStatus {
   too_far,        ///< leg too long: the target is beyond the maximum reach (circles do not meet)
   too_near,       ///< leg too short: the target is inside the minimum reach (circles do not meet)
   joint_limit,    ///< a solution exists on the chosen branch, but joint `joint` is outside its limits
-  invalid_input,  ///< a NaN or infinite target or option
+  invalid_input,  ///< a NaN or infinite target or option (or a solver built from an unusable geometry)
+  not_a_rotation, ///< the target's rotation is not one (not orthonormal within √ε, or det < 0)
 };
 
 constexpr const char* to_string(LegIkStatus s) noexcept {
@@ -22,6 +23,7 @@ constexpr const char* to_string(LegIkStatus s) noexcept {
     case LegIkStatus::too_near: return "out of reach: too near";
     case LegIkStatus::joint_limit: return "joint limit";
     case LegIkStatus::invalid_input: return "invalid input";
+    case LegIkStatus::not_a_rotation: return "target rotation is not a rotation";
   }
   return "?";
 }
