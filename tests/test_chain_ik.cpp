@@ -177,3 +177,69 @@ TEST_CASE("Numeric IK with locked joints keeps them at the seed (the walker's HI
   INFO("converged " << converged << " of 1000");
   CHECK(converged >= 999);
 }
+
+TEST_CASE("Numeric IK tells unreachable from stuck: beyond the reach is out_of_reach, without a descent") {
+  const Model<fumanoid::LegChain, double> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  Data<fumanoid::LegChain, double> data;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 0; n < 200; ++n) {
+    Vec3<double> dir(u(rng), u(rng), u(rng));
+    dir.normalize();
+    PoseTask<double> task;
+    task.X_target.p = model.joints[0].p0 + dir * (detail::reach_bound(model) * (1.01 + 0.5 * std::abs(u(rng))));
+    const auto r = solve_ik(model, data, fumanoid::nominal_stance<double>(), IkOptions<double>{}, task);
+    CHECK(r.status == IkStatus::out_of_reach);
+    CHECK(r.iterations == 0);
+    CHECK(model.within_limits(r.q));
+  }
+  // The bound is a bound: no configuration inside the limits reaches past it.
+  for (int n = 0; n < 2000; ++n) {
+    Vec<double, fumanoid::LEG_DOF> q;
+    for (int k = 0; k < fumanoid::LEG_DOF; ++k) q(k) = std::uniform_real_distribution<double>(model.q_lower(k), model.q_upper(k))(rng);
+    CHECK((forward_kinematics(model, data, q).p - model.joints[0].p0).norm() <= detail::reach_bound(model));
+  }
+}
+
+TEST_CASE("Numeric IK: a target held back by a limit is joint_limit, not singular") {
+  auto g = fumanoid::leg_geometry<double>(fumanoid::Side::left);
+  g.joints[0].limits = {-0.1, 0.1};  // HIP_YAW nearly locked
+  const Model<fumanoid::LegChain, double> model(g);
+  Data<fumanoid::LegChain, double> data;
+  auto q = fumanoid::nominal_stance<double>();
+  q(fumanoid::HIP_YAW) = 0.5;
+  PoseTask<double> task;
+  task.X_target = forward_kinematics(model, data, q);
+  IkOptions<double> o;
+  o.restarts = 0;
+  const auto r = solve_ik(model, data, fumanoid::nominal_stance<double>(), o, task);
+  CHECK(r.status == IkStatus::joint_limit);
+  CHECK(std::string(to_string(r.status)) == "held by joint limits");
+}
+
+TEST_CASE("Numeric IK with an unbounded joint (±inf limits): finite q, no NaN error taken for 0 (issue 13, finding 4)") {
+  auto g = fumanoid::leg_geometry<double>(fumanoid::Side::left);
+  const double inf = std::numeric_limits<double>::infinity();
+  g.joints[0].limits = {-inf, inf};
+  g.joints[2].limits = {-inf, 1.2};
+  const Model<fumanoid::LegChain, double> model(g);
+  Data<fumanoid::LegChain, double> data;
+  Vec<double, fumanoid::LEG_DOF> nan_seed = Vec<double, fumanoid::LEG_DOF>::Constant(std::numeric_limits<double>::quiet_NaN());
+  CHECK(detail::all_finite(model.clamp(nan_seed)));
+  std::mt19937 rng(19);
+  int converged = 0;
+  for (int n = 0; n < 200; ++n) {
+    auto q = fumanoid::nominal_stance<double>();
+    q(fumanoid::HIP_YAW) = std::uniform_real_distribution<double>(-0.8, 0.8)(rng);
+    PoseTask<double> task;
+    task.X_target = forward_kinematics(model, data, q);
+    const auto r = solve_ik(model, data, Vec<double, fumanoid::LEG_DOF>::Zero(), IkOptions<double>{}, task);
+    REQUIRE(detail::all_finite(r.q));
+    REQUIRE(detail::is_finite(r.position_error));
+    converged += r.ok();
+    if (r.ok()) CHECK((forward_kinematics(model, data, r.q).p - task.X_target.p).norm() <= 1e-6);
+  }
+  CHECK(converged >= 190);
+  // The spread seeds of the restarts are finite too.
+  for (int k = 0; k < 8; ++k) CHECK(detail::all_finite(detail::spread_seed(model, k)));
+}

@@ -8,6 +8,7 @@
 #include "stance.hpp"
 #include "support.hpp"
 
+#include "legkit/ik/leg_ik.hpp"
 #include "legkit/robots/unitree_g1.hpp"
 
 #include <doctest/doctest.h>
@@ -20,11 +21,10 @@ namespace g1 = legkit::unitree_g1;
 
 namespace {
 
-/// The leg IK of the stance: today the numeric solve_ik on the exact chain.
-/// When the closed-form leg IK generated from the chain type lands (issue 12,
-/// its hip pitch-roll-yaw family), this line becomes
-///   using G1LegIk = LegIk<g1::LegChain, double>;
-using G1LegIk = sim::NumericLegIk<g1::LegChain>;
+/// The leg IK of the stance: the closed-form leg IK generated from the chain
+/// type (ik/leg_ik.hpp, hip pitch-roll-yaw family; the G1's offset hip makes
+/// it closed form + Newton steps, checked on the exact chain).
+using G1LegIk = LegIk<g1::LegChain, double>;
 
 void place_root_at_origin(sim::Simulation& s) {
   double* q = s.data()->qpos + s.model()->jnt_qposadr[s.model()->body_jntadr[s.torso_body_id()]];

@@ -96,12 +96,16 @@ template <class Chain_, class Scalar_> class Model {
   Configuration q_lower = Configuration::Zero();
   Configuration q_upper = Configuration::Zero();
 
-  /// q clamped into the joint limits (NaN entries become the limit midpoint).
+  /// q clamped into the joint limits (NaN entries become the limit midpoint;
+  /// with an unbounded side, 0 clamped into the limits, never NaN).
   Configuration clamp(const Configuration& q) const noexcept {
     Configuration out;
-    for (int k = 0; k < dof; ++k)
-      out(k) = detail::is_finite(q(k)) ? detail::clamp(q(k), q_lower(k), q_upper(k))
-                                       : Scalar_(0.5) * (q_lower(k) + q_upper(k));
+    for (int k = 0; k < dof; ++k) {
+      const bool bounded = detail::is_finite(q_lower(k)) && detail::is_finite(q_upper(k));
+      const Scalar_ mid = bounded ? Scalar_(0.5) * (q_lower(k) + q_upper(k))
+                                  : detail::clamp(Scalar_(0), q_lower(k), q_upper(k));
+      out(k) = detail::is_finite(q(k)) ? detail::clamp(q(k), q_lower(k), q_upper(k)) : mid;
+    }
     return out;
   }
 

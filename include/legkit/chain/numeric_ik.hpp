@@ -7,21 +7,27 @@
 
 #include "legkit/chain/ik_tasks.hpp"
 
+#include <type_traits>
+
 namespace legkit {
 
 enum class IkStatus {
   converged,       ///< every task within tolerance
   no_convergence,  ///< the iteration bound was reached while the error still fell
-  singular,        ///< no step reduces the error: out of reach, at a singularity or held by limits
+  singular,        ///< stuck, no joint at a limit: no step reduces the error (a singularity or a local minimum)
   invalid_input,   ///< NaN or infinite seed or target; the seed (clamped) is returned
+  out_of_reach,    ///< provably unreachable: a tip target beyond the chain's reach (sum of its link lengths)
+  joint_limit,     ///< stuck with joints held at their limits: the limits keep the tasks from their targets
 };
 
 constexpr const char* to_string(IkStatus s) noexcept {
   switch (s) {
     case IkStatus::converged: return "converged";
-    case IkStatus::no_convergence: return "no convergence";
-    case IkStatus::singular: return "singular or unreachable";
+    case IkStatus::no_convergence: return "no convergence within the iteration budget";
+    case IkStatus::singular: return "stuck: singular or a local minimum";
     case IkStatus::invalid_input: return "invalid input";
+    case IkStatus::out_of_reach: return "target outside the reachable set";
+    case IkStatus::joint_limit: return "held by joint limits";
   }
   return "?";
 }
@@ -115,6 +121,41 @@ StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& 
 
 namespace detail {
 
+/// An upper bound of the tip's distance from the first joint's origin over
+/// every configuration inside the limits: the sum of the chain's translations
+/// (placements after the first, bars, DH offsets, prismatic travel). Infinite
+/// for unbounded prismatic joints.
+template <class Chain_, class S> S reach_bound(const Model<Chain_, S>& model) noexcept {
+  using std::abs;
+  S r(0);
+  for (std::size_t i = 0; i < Chain_::n_joints; ++i) {
+    const JointModel<S>& j = model.joints[i];
+    if (i > 0) r += j.p0.norm();
+    r += j.bar.norm() + abs(j.dh_d) + abs(j.dh_r);
+    const int k = Chain_::dof_index[i];
+    if (k >= 0 && (Chain_::kinds[i] == JointKind::prismatic || Chain_::kinds[i] == JointKind::dh_prismatic)) {
+      const S lo = abs(model.q_lower(k)), hi = abs(model.q_upper(k));
+      r += lo > hi ? lo : hi;
+    }
+  }
+  return r;
+}
+
+/// Whether a tip task's target lies provably beyond the reach (tolerance and
+/// rounding allowed for). Other tasks are never provably unreachable here.
+template <class Chain_, class S, class Task>
+bool beyond_reach(const Model<Chain_, S>& model, const S& reach, const Task& task, const S& tol) noexcept {
+  using T = std::remove_cvref_t<Task>;
+  const S margin = reach * S(1e-9) + tol + S(16) * std::numeric_limits<S>::epsilon() * reach;
+  if constexpr (std::is_same_v<T, PoseTask<S>>) {
+    return (task.X_target.p - model.joints[0].p0).norm() > reach + margin;
+  } else if constexpr (std::is_same_v<T, PositionTask<S>>) {
+    return (task.p_target - model.joints[0].p0).norm() > reach + margin;
+  } else {
+    return false;
+  }
+}
+
 /// One LM descent from q_seed (see solve_ik).
 template <class Chain_, class Scalar_, class... Tasks>
 IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model,
@@ -143,6 +184,13 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
     result.status = IkStatus::invalid_input;
     return result;
   }
+  {
+    const S reach = detail::reach_bound(model);
+    if (detail::is_finite(reach) && (detail::beyond_reach(model, reach, tasks, options.tolerance_position) || ...)) {
+      result.status = IkStatus::out_of_reach;
+      return result;
+    }
+  }
 
   const auto converged = [&](const detail::StackError<S>& x) {
     return x.position <= options.tolerance_position && x.rotation <= options.tolerance_rotation;
@@ -161,10 +209,22 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
   const S stall_share = S(100) * std::numeric_limits<S>::epsilon() > S(1e-8)
                             ? S(100) * std::numeric_limits<S>::epsilon() : S(1e-8);
   int stalls = 0;
+  // Stuck: held by the limits if the descent direction pushes a joint (not
+  // locked) that sits at a limit further out; otherwise singular.
+  const auto stuck_status = [&] {
+    Q g_now;
+    g_now.noalias() = J.transpose() * e;
+    for (int k = 0; k < N; ++k) {
+      if (((options.locked >> k) & 1ull) != 0) continue;
+      if ((result.q(k) <= model.q_lower(k) && g_now(k) < S(0)) || (result.q(k) >= model.q_upper(k) && g_now(k) > S(0)))
+        return IkStatus::joint_limit;
+    }
+    return IkStatus::singular;
+  };
   for (int it = 0; it < options.max_iterations; ++it) {
     if (converged(err)) break;
     if (lambda >= lambda_max) {  // no step, however short, reduces the error
-      result.status = IkStatus::singular;
+      result.status = stuck_status();
       break;
     }
     if (!linearised) {
@@ -210,7 +270,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
       lambda = lambda * S(0.3) < S(1e-12) ? S(1e-12) : lambda * S(0.3);
       linearised = false;
       if (stalls >= 5 && !converged(err)) {
-        result.status = IkStatus::singular;
+        result.status = stuck_status();
         break;
       }
     } else {
@@ -229,7 +289,10 @@ template <class Chain_, class S> Vec<S, Chain_::dof> spread_seed(const Model<Cha
   for (int j = 0; j < Chain_::dof; ++j) {
     const double a = 0.6180339887498949 * (k + 1) + 0.7548776662466927 * (j + 1) * (k + 1);
     const double frac = a - static_cast<double>(static_cast<long long>(a));
-    q(j) = model.q_lower(j) + S(frac) * (model.q_upper(j) - model.q_lower(j));
+    // Unbounded sides (±inf limits) are spread over one turn instead.
+    const S lo = detail::is_finite(model.q_lower(j)) ? model.q_lower(j) : S(-pi_v<S>);
+    const S hi = detail::is_finite(model.q_upper(j)) ? model.q_upper(j) : S(pi_v<S>);
+    q(j) = lo <= hi ? lo + S(frac) * (hi - lo) : model.clamp(Vec<S, Chain_::dof>::Zero())(j);
   }
   return q;
 }
@@ -249,7 +312,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
   IkResult<Scalar_, Chain_::dof> best = detail::solve_ik_once(model, data, seed, options, tasks...);
   int iterations = best.iterations;
   for (int k = 0; k < options.restarts && best.status != IkStatus::converged &&
-                  best.status != IkStatus::invalid_input; ++k) {
+                  best.status != IkStatus::invalid_input && best.status != IkStatus::out_of_reach; ++k) {
     Vec<Scalar_, Chain_::dof> spread = detail::spread_seed(model, k);
     for (int j = 0; j < Chain_::dof; ++j)
       if ((options.locked >> j) & 1ull) spread(j) = seed(j);
