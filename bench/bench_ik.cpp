@@ -1,10 +1,19 @@
 // Geometric leg IK (ik/fumanoid_leg_ik.hpp, ik/six_dof_leg_ik.hpp, the OP3's
 // closed form + exact-chain check) beside legkit's numeric IK and KDL's
 // ChainIkSolverPos_LMA and ChainIkSolverPos_NR_JL, on the same 64 cycled
-// reachable targets, numeric solvers from a warm seed (q + 0.05 rad).
+// reachable targets, numeric solvers from a warm seed (q + 0.05 rad). The
+// generated LegIk<Chain, S> (ik/leg_ik.hpp) per family: the OP3 (hip axes
+// 0.1 mm apart: closed form + Newton), the G1 (3 cm, tilted: closed form +
+// target corrections + Newton), a random pitch-roll-yaw leg with 4 cm / 2 cm
+// offsets, an exact yaw-roll-pitch leg, the FUmanoid; beside solve_ik and KDL
+// LMA on the same chains and targets (q uniform in 80 % of the limits).
 #include "support/kdl_bridge.hpp"
 
+#include "support/chains.hpp"
+
 #include "legkit/chain/numeric_ik.hpp"
+#include "legkit/ik/leg_ik.hpp"
+#include "legkit/robots/unitree_g1.hpp"
 #include "legkit/ik/fumanoid_leg_ik.hpp"
 #include "legkit/robots/op3.hpp"
 
@@ -27,7 +36,7 @@ constexpr int kTargets = 64;
 /// Reachable configurations of each leg on its solver's default branch.
 std::vector<Vec<double, 7>> fumanoid_configurations(fumanoid::Side side) {
   using namespace legkit::fumanoid;
-  const LegIk<double> ik(side);
+  const fumanoid::LegIk<double> ik(side);
   std::mt19937 rng(71);
   std::vector<Vec<double, 7>> out;
   while (out.size() < kTargets) {
@@ -145,6 +154,91 @@ Problem<op3::LegChain, 6> op3_problem() {
           op3_configurations(op3::Side::left)};
 }
 
+/// Legs of the generated LegIk's families, for the per-family benchmarks.
+using RandomPitchRollYaw = Chain<Revolute<Axis::Y>, Revolute<Axis::X, -1>, Revolute<Axis::Z>, Revolute<Axis::Y, -1>,
+                                 Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
+using ExactYawRollPitch = legkit::testing::SixDofLeg;
+
+template <class Chain_> std::vector<Vec<double, Chain_::dof>> uniform_configurations(const Model<Chain_, double>& m) {
+  std::mt19937 rng(79);
+  std::vector<Vec<double, Chain_::dof>> out;
+  while (out.size() < kTargets) {
+    Vec<double, Chain_::dof> q;
+    for (int k = 0; k < Chain_::dof; ++k) {
+      const double mid = 0.5 * (m.q_lower(k) + m.q_upper(k)), half = 0.4 * (m.q_upper(k) - m.q_lower(k));
+      q(k) = std::uniform_real_distribution<double>(mid - half, mid + half)(rng);
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+ChainGeometry<RandomPitchRollYaw, double> random_pitch_roll_yaw_geometry() {
+  std::mt19937 rng(83);
+  return legkit::testing::random_leg<RandomPitchRollYaw>(rng, true);
+}
+
+Problem<unitree_g1::LegChain, 6> g1_problem() {
+  Model<unitree_g1::LegChain, double> m(unitree_g1::leg_geometry<double>(Side::left));
+  return {m, uniform_configurations(m)};
+}
+Problem<RandomPitchRollYaw, 6> random_problem() {
+  Model<RandomPitchRollYaw, double> m(random_pitch_roll_yaw_geometry());
+  return {m, uniform_configurations(m)};
+}
+Problem<ExactYawRollPitch, 6> exact_problem() {
+  Model<ExactYawRollPitch, double> m(legkit::testing::six_dof_leg_geometry());
+  return {m, uniform_configurations(m)};
+}
+Problem<op3::LegChain, 6> op3_uniform_problem() {
+  Model<op3::LegChain, double> m(op3::leg_geometry<double>(Side::left));
+  return {m, uniform_configurations(m)};
+}
+
+/// The generated LegIk on a problem's chain (built from the model's own
+/// geometry), counters: success and Newton/LM steps per target.
+template <class P, class G> void BM_LegIk(benchmark::State& state, P (*make)(), G (*geometry)()) {
+  const P p = make();
+  using C = typename decltype(p.model)::Chain;
+  LegIk<C, double> ik(geometry());
+  Data<C, double> data;
+  std::vector<Pose<double>> targets;
+  for (const auto& q : p.qs) targets.push_back(forward_kinematics(p.model, data, q));
+  std::size_t i = 0, ok = 0;
+  long steps = 0;
+  for (auto _ : state) {
+    const auto r = ik.solve(targets[i++ % kTargets]);
+    ok += r.ok();
+    steps += r.newton_steps;
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+  state.counters["steps"] = double(steps) / double(i);
+  state.counters["exact"] = ik.fit().exact ? 1.0 : 0.0;
+}
+
+ChainGeometry<unitree_g1::LegChain, double> g1_geometry() { return unitree_g1::leg_geometry<double>(Side::left); }
+ChainGeometry<op3::LegChain, double> op3_geometry() { return op3::leg_geometry<double>(Side::left); }
+ChainGeometry<ExactYawRollPitch, double> exact_geometry() { return legkit::testing::six_dof_leg_geometry(); }
+
+/// The generated LegIk reached from the FUmanoid chain type, same targets as BM_FumanoidGeometric.
+void BM_LegIkFumanoid(benchmark::State& state) {
+  LegIk<fumanoid::LegChain, double> ik(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  const Model<fumanoid::LegChain, double> model(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  Data<fumanoid::LegChain, double> data;
+  std::vector<std::pair<Vec3<double>, double>> targets;
+  for (const auto& q : fumanoid_configurations(fumanoid::Side::left))
+    targets.emplace_back(forward_kinematics(model, data, q).p, q(fumanoid::HIP_YAW));
+  std::size_t i = 0, ok = 0;
+  for (auto _ : state) {
+    const auto& t = targets[i++ % kTargets];
+    const auto r = ik.solve(t.first, t.second);
+    ok += r.ok();
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+}
+
 template <class P> void BM_Numeric(benchmark::State& state, P (*make)()) {
   const P p = make();
   Data<typename decltype(p.model)::Chain, double> data;
@@ -216,3 +310,18 @@ BENCHMARK_CAPTURE(BM_Kdl, op3_lma, op3_problem, 0)->Name("Ik/op3/KDL_LMA");
 BENCHMARK_CAPTURE(BM_Kdl, op3_nrjl, op3_problem, 1)->Name("Ik/op3/KDL_NR_JL");
 BENCHMARK(BM_FrameFumanoid)->Name("Ik/frame_both_legs/fumanoid/double");
 BENCHMARK(BM_FrameOp3)->Name("Ik/frame_both_legs/op3/double");
+
+// The generated LegIk per family, with solve_ik (warm seed) and KDL LMA on the same targets.
+BENCHMARK_CAPTURE(BM_LegIk, exact_yaw_roll_pitch, exact_problem, exact_geometry)->Name("LegIk/exact_yaw_roll_pitch/generated");
+BENCHMARK_CAPTURE(BM_Numeric, exact_yaw_roll_pitch, exact_problem)->Name("LegIk/exact_yaw_roll_pitch/numeric");
+BENCHMARK_CAPTURE(BM_Kdl, exact_yaw_roll_pitch, exact_problem, 0)->Name("LegIk/exact_yaw_roll_pitch/KDL_LMA");
+BENCHMARK_CAPTURE(BM_LegIk, op3, op3_uniform_problem, op3_geometry)->Name("LegIk/op3/generated");
+BENCHMARK_CAPTURE(BM_Numeric, op3, op3_uniform_problem)->Name("LegIk/op3/numeric");
+BENCHMARK_CAPTURE(BM_Kdl, op3, op3_uniform_problem, 0)->Name("LegIk/op3/KDL_LMA");
+BENCHMARK_CAPTURE(BM_LegIk, g1, g1_problem, g1_geometry)->Name("LegIk/g1_pitch_roll_yaw/generated");
+BENCHMARK_CAPTURE(BM_Numeric, g1, g1_problem)->Name("LegIk/g1_pitch_roll_yaw/numeric");
+BENCHMARK_CAPTURE(BM_Kdl, g1, g1_problem, 0)->Name("LegIk/g1_pitch_roll_yaw/KDL_LMA");
+BENCHMARK_CAPTURE(BM_LegIk, random, random_problem, random_pitch_roll_yaw_geometry)->Name("LegIk/random_pitch_roll_yaw_4cm/generated");
+BENCHMARK_CAPTURE(BM_Numeric, random, random_problem)->Name("LegIk/random_pitch_roll_yaw_4cm/numeric");
+BENCHMARK_CAPTURE(BM_Kdl, random, random_problem, 0)->Name("LegIk/random_pitch_roll_yaw_4cm/KDL_LMA");
+BENCHMARK(BM_LegIkFumanoid)->Name("LegIk/fumanoid/generated");

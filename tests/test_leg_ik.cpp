@@ -11,6 +11,7 @@
 #include "legkit/robots/op3.hpp"
 #include "legkit/robots/unitree_g1.hpp"
 
+#include "support/chains.hpp"
 #include "support/ik_checks.hpp"
 
 #include <doctest/doctest.h>
@@ -22,6 +23,8 @@
 using namespace legkit;
 
 namespace {
+
+using legkit::testing::random_leg;
 
 int round_trips() {
   const char* n = std::getenv("LEGKIT_LEG_IK_ROUND_TRIPS");
@@ -53,37 +56,6 @@ static_assert(detail::leg_ik_family<Chain<Revolute<Z>, Revolute<X>, Revolute<Y>,
 static_assert(detail::leg_ik_family<Chain<Revolute<Z>, Revolute<X>, Prismatic<Y>, Revolute<Y>, Revolute<Y>,
                                           Revolute<X>>>() == LegIkFamily::none);
 
-
-/// A seeded random leg of chain type C: hip axes up to 4 cm apart, ankle axes
-/// up to 2 cm, placements tilted up to 10°, sides mirrored in y, asymmetric masses.
-template <class C> ChainGeometry<C, double> random_leg(std::mt19937& rng, bool left, bool offsets = true) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0), len(0.1, 0.35), mass(0.05, 1.5);
-  const auto ball = [&](double r) {
-    std::array<double, 3> v{};
-    do { v = {u(rng), u(rng), u(rng)}; } while (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 1.0);
-    for (double& x : v) x *= offsets ? r : 0.0;
-    return v;
-  };
-  const auto tilt = [&](double a) { return offsets ? a * u(rng) : 0.0; };
-  ChainGeometry<C, double> g{};
-  const double side = left ? 1.0 : -1.0;
-  g.base = {mass(rng), {0.01 * u(rng), 0.01 * u(rng), 0.1}};
-  g.joints[0].origin = {0.01 * u(rng), side * (0.05 + 0.05 * std::abs(u(rng))), -0.03 - 0.07 * std::abs(u(rng)),
-                        tilt(0.05), tilt(0.05), tilt(0.05)};
-  const auto h1 = ball(0.04), h2 = ball(0.04), a5 = ball(0.02);
-  g.joints[1].origin = {h1[0], h1[1], h1[2], tilt(0.17), tilt(0.17), tilt(0.17)};
-  g.joints[2].origin = {h2[0], h2[1], h2[2], tilt(0.17), tilt(0.17), tilt(0.17)};
-  g.joints[3].origin = {0.02 * u(rng), 0.02 * u(rng), -len(rng), tilt(0.05), tilt(0.05), tilt(0.05)};
-  g.joints[4].origin = {0.02 * u(rng), 0.02 * u(rng), -len(rng), tilt(0.05), tilt(0.05), tilt(0.05)};
-  g.joints[5].origin = {a5[0], a5[1], a5[2], tilt(0.17), tilt(0.17), tilt(0.17)};
-  g.joints[6].origin = {0.03 * u(rng), 0.01 * u(rng), -0.02 - 0.04 * std::abs(u(rng)), 0, 0, 0};
-  for (std::size_t i = 0; i < 6; ++i) {
-    g.joints[i].limits = {-0.5 - std::abs(u(rng)), 0.5 + std::abs(u(rng))};
-    g.joints[i].body = {mass(rng), {0.03 * u(rng), 0.03 * u(rng), -0.05 * std::abs(u(rng))}};
-  }
-  g.joints[3].limits = u(rng) > 0 ? Limits<double>{-0.1, 2.4} : Limits<double>{-2.4, 0.1};
-  return g;
-}
 
 struct Tally {
   long n = 0, ok = 0, wrong_ok = 0, steps = 0;

@@ -294,10 +294,12 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       const int slot = order[static_cast<std::size_t>(o)];
       Configuration q = cand[static_cast<std::size_t>(slot)];
       if (!exact && !correct_target(X_BaseSole, slot, q, res.newton_steps)) continue;
-      const RefineResult<S> fit =
-          newton_refine(model_, data_, X_BaseSole, q, exact ? 2 : max_newton_steps, tolerance, tolerance);
-      res.newton_steps += fit.steps;
-      if (!fit.converged) continue;
+      if (!exact || !check(X_BaseSole, q, res)) {  // exact: the closed form usually needs no step
+        const RefineResult<S> fit =
+            newton_refine(model_, data_, X_BaseSole, q, exact ? 2 : max_newton_steps, tolerance, tolerance);
+        res.newton_steps += fit.steps;
+        if (!fit.converged) continue;
+      }
       bool inside = true;
       for (int k = 0; k < 6 && inside; ++k) {
         q(k) = wrap_into(q(k), k);
