@@ -267,3 +267,39 @@ TEST_CASE_TEMPLATE("6-DoF IK edge cases: straight leg, folded leg, reach boundar
     }
   }
 }
+
+TEST_CASE_TEMPLATE("6-DoF IK refuses non-rotation targets (issue 13 finding 7) and never NaNs on huge ones (finding 3)", S,
+                   float, double) {
+  const SixDofLegIk<S> ik(team_leg<S>());
+  Pose<S> X;
+  X.R = rot_z(S(0.2)) * rot_x(S(0.1));
+  X.p = Vec3<S>(S(0.01), S(-0.05), S(-0.28));
+  REQUIRE(ik.solve(X).ok());
+  for (const S f : {S(2), S(0.5), S(-1)}) {
+    Pose<S> Y = X;
+    Y.R *= f;
+    for (LegIkMode mode : {LegIkMode::exact, LegIkMode::nearest}) {
+      const auto r = ik.solve(Y, mode);
+      CHECK(r.status == LegIkStatus::not_a_rotation);
+      CHECK_FALSE(r.ok());
+      CHECK((r.q.array() >= ik.lower().array() && r.q.array() <= ik.upper().array()).all());
+    }
+  }
+  Pose<S> sheared = X;
+  sheared.R(0, 1) += S(0.05);
+  CHECK(ik.solve(sheared).status == LegIkStatus::not_a_rotation);
+  const S top = std::numeric_limits<S>::max();
+  for (const S big : {S(1e3), S(1e30), top / S(1.2), -top}) {
+    for (const Vec3<S>& p : {Vec3<S>(big, big, S(0)), Vec3<S>(big, -big, big), Vec3<S>(S(0), S(0), big)}) {
+      Pose<S> far = X;
+      far.p = p;
+      for (LegIkMode mode : {LegIkMode::exact, LegIkMode::nearest}) {
+        const auto r = ik.solve(far, mode);
+        CHECK(r.status == LegIkStatus::too_far);
+        REQUIRE(detail::all_finite(r.q));
+        CHECK((r.q.array() >= ik.lower().array() && r.q.array() <= ik.upper().array()).all());
+        CHECK(r.usable() == (mode == LegIkMode::nearest));
+      }
+    }
+  }
+}

@@ -297,3 +297,17 @@ TEST_CASE_TEMPLATE("OP3 with the chain check on (Newton steps on the exact chain
   CHECK(worst <= RoundTripTol<S>::pos);
   MESSAGE("worst pose error without Newton steps: ", worst);
 }
+
+TEST_CASE("OP3 LegIk refuses a non-rotation target (issue 13 finding 7), with or without the chain check") {
+  for (bool check : {false, true}) {
+    op3::LegIk<double> ik(Side::left);
+    ik.check_on_chain = check;
+    Pose<double> X;
+    X.p = Vec3<double>(0.0, 0.035, -0.25);
+    REQUIRE(ik.solve(X).ok());
+    X.R *= 2.0;
+    const auto r = ik.solve(X);
+    CHECK(r.status == LegIkStatus::not_a_rotation);
+    CHECK(ik.model().within_limits(r.q));
+  }
+}

@@ -76,8 +76,32 @@ template <class Scalar_> class SixDofLegIk {
     res.q = safe_;
     res.clamped = mode == LegIkMode::nearest;
     if (!legkit::detail::all_finite(X_TorsoSole.R) || !legkit::detail::all_finite(X_TorsoSole.p)) return res;
+    // Issue 13 finding 7: a matrix that is no rotation (2·R, a shear) is refused, not solved.
+    {
+      const Mat3<S> E = X_TorsoSole.R.transpose() * X_TorsoSole.R - Mat3<S>::Identity();
+      using std::sqrt;
+      if (!(E.cwiseAbs().maxCoeff() <= sqrt(std::numeric_limits<S>::epsilon())) || !(X_TorsoSole.R.determinant() > S(0))) {
+        res.status = LegIkStatus::not_a_rotation;
+        return res;
+      }
+    }
     const Mat3<S>& R = X_TorsoSole.R;
-    const Vec3<S> p_TorsoAnkle = X_TorsoSole.p - R * vec(g_.ankle_to_sole);
+    // Issue 13 finding 3: a target far beyond any reach (up to the largest
+    // finite numbers) is moved, along its direction from the hip, to 10^3 leg
+    // lengths before any arithmetic can overflow; it stays too far.
+    Vec3<S> p_target = X_TorsoSole.p;
+    const Vec3<S> hip = vec(g_.hip);
+    const S far = S(1000) * (g_.thigh + g_.shank);
+    const Vec3<S> d = p_target - hip;  // may overflow to inf: then scale first
+    const S big = (p_target.cwiseAbs().maxCoeff() > hip.cwiseAbs().maxCoeff() ? p_target.cwiseAbs().maxCoeff()
+                                                                                 : hip.cwiseAbs().maxCoeff());
+    if (!legkit::detail::all_finite(d) || big > far) {
+      const Vec3<S> ds = p_target / big - hip / big;  // no overflow: both terms are at most 1
+      const S n = ds.norm();
+      if (!(n > S(0)) || !legkit::detail::is_finite(n)) return res;  // invalid_input: no direction
+      if (!legkit::detail::all_finite(d) || d.norm() > far) p_target = hip + ds * (far / n);
+    }
+    const Vec3<S> p_TorsoAnkle = p_target - R * vec(g_.ankle_to_sole);
     const Vec3<S> r0 = R.transpose() * (vec(g_.hip) - p_TorsoAnkle);  // hip from the ankle, foot frame
     Vec3<S> r = r0;
     const S sum = g_.thigh + g_.shank, diff = std::abs(g_.thigh - g_.shank);
@@ -124,6 +148,7 @@ template <class Scalar_> class SixDofLegIk {
       if (clamped != res.q(k) && res.joint < 0 && res.status != LegIkStatus::joint_limit) res.joint = k;
       res.q(k) = clamped;
     }
+    if (!legkit::detail::all_finite(res.q)) res.q = safe_;  // never NaN out, whatever the rounding
     return res;
   }
 

@@ -224,7 +224,7 @@ template <class Scalar_> class LegIk {
   Result solve(const Pose<Scalar_>& X_TorsoSole, LegIkMode mode = LegIkMode::exact) noexcept {
     using S = Scalar_;
     Result seed = closed_.solve(X_TorsoSole, LegIkMode::nearest);  // finite, in limits
-    if (seed.status == LegIkStatus::invalid_input) {
+    if (seed.status == LegIkStatus::invalid_input || seed.status == LegIkStatus::not_a_rotation) {
       seed.clamped = mode == LegIkMode::nearest;
       return seed;
     }
