@@ -292,3 +292,14 @@ TEST_CASE("LegIk built from an unusable geometry says so and answers nothing") {
   LegIk<YawRollPitch, double> parallel(h);
   CHECK_FALSE(parallel.fit().valid);
 }
+
+TEST_CASE("README: the G1 leg IK example") {
+  legkit::LegIk<legkit::unitree_g1::LegChain, double> ik(legkit::unitree_g1::leg_geometry<double>(legkit::Side::left));
+  legkit::Pose<double> X_PelvisSole;
+  X_PelvisSole.p = {0.0, 0.12, -0.70};
+  const auto r = ik.solve(X_PelvisSole);
+  CHECK_FALSE(ik.fit().exact);
+  REQUIRE(r.ok());
+  Data<unitree_g1::LegChain, double> d;
+  CHECK((forward_kinematics(ik.model(), d, r.q).p - X_PelvisSole.p).norm() <= ik.tolerance);
+}
