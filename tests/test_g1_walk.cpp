@@ -1,6 +1,6 @@
 // The Unitree G1's walker adaptor (robots/unitree_g1_walk.hpp): the stance
 // (soles level where the adaptor says, the CoM over the footprints' middle,
-// inside the limits), the leg IK on the exact chain (FK of the answer meets
+// inside the limits), the leg IK generated from its chain type (FK of the answer meets
 // the target over the walking workspace; bad and unreachable targets get a
 // status and a q inside the limits), and the walker on it: float and double.
 #include "legkit/gait/walker.hpp"
@@ -65,9 +65,7 @@ TEST_CASE_TEMPLATE("G1 leg IK over the walking workspace: FK of the answer meets
     for (int k = 0; k < 500; ++k) {  // a random walk of targets, as frames give them: ±15 cm, 8 cm lift, ±0.4 rad
       t.p_TorsoSole = robot.neutral_sole(s) + Vec3<S>(S(0.15 * u(rng)), S(0.06 * u(rng)), S(0.04 + 0.04 * u(rng)));
       t.yaw_rad = S(0.4 * u(rng));
-      // Each frame moves the target a little from the last: step there in 10 sub-targets.
-      gait::LegSolve r{};
-      for (int sub = 0; sub < 10; ++sub) r = robot.solve_leg(s, t, q);
+      const gait::LegSolve r = robot.solve_leg(s, t, q);
       ++n;
       CHECK(inside(q, robot.lower(), robot.upper()));
       if (r.status != LegIkStatus::ok) continue;
@@ -79,7 +77,7 @@ TEST_CASE_TEMPLATE("G1 leg IK over the walking workspace: FK of the answer meets
     }
   }
   MESSAGE("G1 leg IK: " << ok << " of " << n << " workspace targets ok");
-  CHECK(ok >= n * 95 / 100);
+  CHECK(ok >= n * 99 / 100);
 }
 
 TEST_CASE_TEMPLATE("G1 leg IK: NaN and unreachable targets get a status, a q inside the limits", S, float, double) {

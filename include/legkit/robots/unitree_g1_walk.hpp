@@ -1,16 +1,17 @@
 // The Unitree G1 as a walker robot (gait/walker_robot.hpp): its 29 joints in
 // the humanoid model's order (unitree_g1.hpp), the pelvis as the walker's
 // torso frame (the legs hang from it; the waist is held straight), a
-// knees-bent stance with the CoM over the feet, and each leg's IK on the
-// exact chain (its hip axes are tilted and offset: no closed form of today's
-// families fits), warm-started from the leg's last solution.
+// knees-bent stance with the CoM over the feet, and each leg's IK generated
+// from its chain type (ik/leg_ik.hpp: the hip pitch-roll-yaw family; the G1's
+// axes miss each other by centimetres, so its closed form seeds Newton steps on
+// the exact chain, every answer checked there).
 #pragma once
 
 #include "legkit/chain/humanoid.hpp"
-#include "legkit/chain/numeric_ik.hpp"
 #include "legkit/core/rotation.hpp"
 #include "legkit/gait/stance.hpp"
 #include "legkit/gait/walker_robot.hpp"
+#include "legkit/ik/leg_ik.hpp"
 #include "legkit/robots/unitree_g1.hpp"
 
 namespace legkit::unitree_g1 {
@@ -37,19 +38,10 @@ template <class Scalar_> class WalkAdaptor {
   using LegQ = Vec<Scalar_, LEG_DOF>;
 
   explicit WalkAdaptor(const StanceParams<Scalar_>& sp = {})
-      : body_(humanoid_geometry<double>()) {
+      : body_(humanoid_geometry<double>()), ik_{LegIk<LegChain, Scalar_>(body_.left_leg, knees_bent()),
+                                                LegIk<LegChain, Scalar_>(body_.right_leg, knees_bent())} {
     lower_ = body_.q_lower;
     upper_ = body_.q_upper;
-    // Bounded work per frame: warm-started, few iterations, no restarts.
-    options_.max_iterations = 20;
-    options_.restarts = 0;
-    options_.tolerance_position = Scalar_(sizeof(Scalar_) == 4 ? 2e-5 : 1e-8);
-    options_.tolerance_rotation = Scalar_(sizeof(Scalar_) == 4 ? 2e-5 : 1e-8);
-    LegQ bent = LegQ::Zero();  // knees bent: the solution branch of a standing leg
-    bent(HIP_PITCH) = Scalar_(-0.3);
-    bent(KNEE) = Scalar_(0.6);
-    bent(ANKLE_PITCH) = Scalar_(-0.3);
-    last_[0] = last_[1] = bent;
     for (std::size_t a = 0; a < 2; ++a) {
       const int o = BodyChains::limb_offset[a];
       stance_(o + SHOULDER_PITCH) = sp.shoulder_pitch_rad;
@@ -68,9 +60,7 @@ template <class Scalar_> class WalkAdaptor {
       for (const Side s : {Side::left, Side::right}) {
         const std::size_t i = index(s);
         sole_[i] = Vec3<Scalar_>(straight[i].x() + x, straight[i].y(), straight[i].z() + sp.knee_bend_drop_m);
-        options_.max_iterations = 200;  // construction: converge from the bent seed
         solve_leg(s, {sole_[i], Scalar_(0)}, stance_);
-        options_.max_iterations = 20;
       }
       forward_kinematics(body_, data, stance_);
       com = center_of_mass(body_, data);
@@ -89,27 +79,19 @@ template <class Scalar_> class WalkAdaptor {
   [[nodiscard]] const Joints& upper() const noexcept { return upper_; }
   [[nodiscard]] const Body& body() const noexcept { return body_; }
 
-  /// The leg's joints for a sole pose in the pelvis frame, from the leg's last
-  /// answer; if the solver does not meet the target within the tolerances
-  /// (out of reach, held by a limit, or the frame's iterations spent), its best
-  /// q inside the limits and `too_far` (clamped). Bounded: ≤ 20 iterations.
+  /// The leg's joints for a sole pose in the pelvis frame (LegIk, nearest
+  /// mode: ok only if the exact chain meets the target; otherwise the nearest
+  /// safe q inside the limits and why).
   gait::LegSolve solve_leg(Side s, const gait::FootTarget<Scalar_>& t, Joints& q) noexcept {
-    const std::size_t i = index(s);
-    PoseTask<Scalar_> task;
-    task.X_target.p = t.p_TorsoSole;
-    task.X_target.R = rot_z(t.yaw_rad);
-    if (!task.X_target.p.allFinite() || !std::isfinite(t.yaw_rad)) {
-      q.template segment<LEG_DOF>(BodyChains::leg_offset(s)) = last_[i];
-      return {LegIkStatus::invalid_input, true};
-    }
-    const auto r = solve_ik(body_.leg(s), data_[i], last_[i], options_, task);
-    const LegQ qi = body_.leg(s).clamp(r.q);
-    const bool usable = qi.allFinite();
-    if (usable) last_[i] = qi;
-    q.template segment<LEG_DOF>(BodyChains::leg_offset(s)) = last_[i];
-    if (r.ok() && usable) return {LegIkStatus::ok, false};
-    return {r.status == IkStatus::invalid_input ? LegIkStatus::invalid_input : LegIkStatus::too_far, true};
+    Pose<Scalar_> X;
+    X.p = t.p_TorsoSole;
+    X.R = rot_z(t.yaw_rad);
+    const auto r = ik_[index(s)].solve(X, LegIkMode::nearest);
+    q.template segment<LEG_DOF>(BodyChains::leg_offset(s)) = r.q;
+    return {r.status, r.clamped};
   }
+
+  [[nodiscard]] const LegIk<LegChain, Scalar_>& leg_ik(Side s) const noexcept { return ik_[index(s)]; }
 
   /// Signs from the chains' joint axes at q = 0 (unitree_g1.hpp; the hip roll
   /// and yaw axes are tilted about 10°, which the sign ignores): every leg and
@@ -128,11 +110,17 @@ template <class Scalar_> class WalkAdaptor {
 
  private:
   static constexpr std::size_t index(Side s) noexcept { return s == Side::left ? 0 : 1; }
+  /// The branch of a standing leg: knees bent (the IK's reference for choosing among its branches).
+  static LegQ knees_bent() noexcept {
+    LegQ q = LegQ::Zero();
+    q(HIP_PITCH) = Scalar_(-0.3);
+    q(KNEE) = Scalar_(0.6);
+    q(ANKLE_PITCH) = Scalar_(-0.3);
+    return q;
+  }
 
   Body body_;
-  Data<LegChain, Scalar_> data_[2]{};
-  IkOptions<Scalar_> options_{};
-  LegQ last_[2] = {LegQ::Zero(), LegQ::Zero()};  ///< each leg's last answer: the next frame's seed
+  LegIk<LegChain, Scalar_> ik_[2];
   Vec3<Scalar_> sole_[2] = {Vec3<Scalar_>::Zero(), Vec3<Scalar_>::Zero()};
   Scalar_ leg_length_ = Scalar_(0), com_height_ = Scalar_(0);
   Joints stance_ = Joints::Zero(), lower_ = Joints::Zero(), upper_ = Joints::Zero();
