@@ -434,3 +434,51 @@ TEST_CASE_TEMPLATE("ortho-dribbling: bad parameters and a fall are refused", S, 
   REQUIRE(w.state() == WalkerState::fallen);
   CHECK(w.dribble(DribbleParams<S>{}) == DribbleStatus::fallen);
 }
+
+TEST_CASE_TEMPLATE("hostile motion requests for thousands of frames: targets finite and inside the limits", S, float,
+                   double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  auto w = make<S>();
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), p(0.0, 1.0);
+  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
+  auto value = [&](double scale) -> S {  // mostly plausible, sometimes absurd or non-finite
+    const double r = p(rng);
+    if (r < 0.05) return nan;
+    if (r < 0.08) return inf;
+    if (r < 0.15) return S(1e6 * u(rng));
+    return S(scale * u(rng));
+  };
+  std::size_t refused = 0, accepted = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const double r = p(rng);
+    if (r < 0.03) {
+      const FootstepStatus st = w.push_footstep({p(rng) < 0.5 ? Side::left : Side::right, value(0.1), value(0.05), value(0.3)});
+      (st == FootstepStatus::ok ? accepted : refused) += 1;
+    } else if (r < 0.04) {
+      const PositioningResult<S> pr = w.positioning_step(value(0.1), value(0.05), value(0.3));
+      (pr.accepted() ? accepted : refused) += 1;
+      if (pr.accepted()) CHECK(w.params().footsteps.reachable(pr.step));
+    } else if (r < 0.07) {
+      const KickResult<S> kr = w.kick({value(0.4), value(0.1), KickFoot::nearer});
+      (kr.accepted() ? accepted : refused) += 1;
+    } else if (r < 0.075) {
+      DribbleParams<S> dp;
+      dp.stagger_m = value(0.04);
+      (w.dribble(dp) == DribbleStatus::ok ? accepted : refused) += 1;
+    } else if (r < 0.08) {
+      w.stop_dribble();
+    } else if (r < 0.09) {
+      w.set_command({value(0.3), value(0.1), value(0.5)});
+    } else if (r < 0.095) {
+      w.start();
+    } else if (r < 0.097) {
+      w.stop();
+    }
+    const auto f = w.update(upright<S>(0.01 * k));
+    REQUIRE(inside<S, fumanoid::BODY_DOF>(f.q, robot.lower(), robot.upper()));
+    CHECK(f.footsteps_queued <= w.footsteps().capacity());
+  }
+  CHECK(accepted > 20);
+  CHECK(refused > 20);
+}
