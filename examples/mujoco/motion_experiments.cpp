@@ -3,7 +3,7 @@
 // a footstep path around a post and back. Seeded; every figure with its run
 // count and seeds.
 //
-//   motion_experiments [--runs N] [--readme FILE]
+//   motion_experiments [--runs N] [--out DIR] [--dribble] [--readme FILE]
 //
 // --runs: kicks and positioning steps per experiment (default 20 kicks, 50
 // positioning steps; N sets both); --readme: replace the block between
@@ -62,7 +62,7 @@ struct KickOutcome {
 
 /// Walk toward a ball at a seeded place; kick (or, baseline, just walk on
 /// and stop at the same times as the kick run did: t_accept).
-KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
+KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0, WalkResult* out = nullptr) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(0.30, 0.60), uy(-0.03, 0.03), side(0.0, 1.0);
   const double foot_y = side(rng) < 0.5 ? 0.05 : -0.05;  // in front of the left or the right foot
@@ -83,6 +83,7 @@ KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
   WalkSetup setup;
   setup.ball = ball;
   setup.duration_s = 9.0;
+  setup.keep_log = out != nullptr;
   setup.behaviour = [st, kick](WalkControl& w) {
     if (w.state == gait::WalkerState::standing && w.steps == 0) w.start = true;
     w.command = WalkCommand<double>(walk_speed, 0.0, 0.0);
@@ -106,6 +107,7 @@ KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
     st->requested = w.kick.has_value();
   };
   const WalkResult r = run_walk(setup);
+  if (out) *out = r;
   KickOutcome o;
   o.accepted = kick && st->accepted;
   o.t_accept = st->t_accept;
@@ -190,7 +192,7 @@ struct PathOutcome {
   double err_mean_m = 0.0, err_max_m = 0.0, yaw_err_max_deg = 0.0, end_from_start_m = 0.0, end_yaw_deg = 0.0;
 };
 
-PathOutcome path_run(std::uint32_t seed, bool perturbed) {
+PathOutcome path_run(std::uint32_t seed, bool perturbed, WalkResult* out = nullptr) {
   const std::vector<gait::Footstep<double>> plan = post_path();
   auto next = std::make_shared<std::size_t>(0);
   WalkSetup setup;
@@ -198,6 +200,7 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed) {
   setup.perturb.enabled = perturbed;
   setup.perturb.seed = seed;
   setup.perturb.yaw_deg = 0.0;
+  setup.keep_log = out != nullptr;
   setup.behaviour = [next, plan](WalkControl& w) {
     // A planner keeping three steps ahead of the walker.
     while (*next < plan.size() && w.footsteps_queued + w.footsteps.size() < 3) w.footsteps.push_back(plan[(*next)++]);
@@ -206,6 +209,7 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed) {
       w.end_run = true;
   };
   const WalkResult r = run_walk(setup);
+  if (out) *out = r;
   PathOutcome o;
   o.fell = r.fell;
   o.planned = int(plan.size());
@@ -241,7 +245,7 @@ struct DribbleOutcome {
 /// against the right foot's inner edge, ahead of the left foot (seeded ±1 cm).
 /// The behaviour holds the ball's distance ahead with vx (a P controller on
 /// what it sees) and walks left at the dribbling speed.
-DribbleOutcome dribble_run(std::uint32_t seed) {
+DribbleOutcome dribble_run(std::uint32_t seed, WalkResult* out = nullptr) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-0.01, 0.01);
   const fumanoid::WalkAdaptor<double> robot;
@@ -263,6 +267,7 @@ DribbleOutcome dribble_run(std::uint32_t seed) {
   WalkSetup setup;
   setup.ball = ball;
   setup.duration_s = 30.0;
+  setup.keep_log = out != nullptr;
   setup.behaviour = [st, dp, x_ball, y_inner, r](WalkControl& w) {
     if (w.state == gait::WalkerState::standing && w.steps == 0) {
       w.start = true;
@@ -278,6 +283,7 @@ DribbleOutcome dribble_run(std::uint32_t seed) {
     if (st->lost) w.end_run = true;
   };
   const WalkResult res = run_walk(setup);
+  if (out) *out = res;
   DribbleOutcome o;
   o.fell = res.fell;
   o.lost = st->lost;
@@ -287,6 +293,75 @@ DribbleOutcome dribble_run(std::uint32_t seed) {
   o.time_s = (res.fell ? res.fall_time_s : res.end_time_s) - std::max(0.0, res.walk_start_s);
   o.speed_m_s = o.time_s > 0.0 ? o.ball_sideways_m / o.time_s : 0.0;
   return o;
+}
+
+// ---- plots ----------------------------------------------------------------------
+
+/// Torso, ball and the soles at each step's event, every 5th log row.
+void write_paths(const std::string& csv, const WalkResult& r) {
+  std::ofstream f(csv);
+  f << "t,torso_x,torso_y,ball_x,ball_y\n";
+  for (std::size_t i = 0; i < r.log.size(); i += 5) {
+    const WalkLogRow& row = r.log[i];
+    f << row.t << "," << row.torso.x() << "," << row.torso.y() << ",";
+    if (row.ball) {
+      f << row.ball->x() << "," << row.ball->y() << "\n";
+    } else {
+      f << "NaN,NaN\n";
+    }
+  }
+}
+
+/// Per step: the sole placed (ground truth) and where the plan put it from
+/// the support sole's real pose (footstep.hpp's convention).
+void write_steps(const std::string& csv, const WalkResult& r) {
+  std::ofstream f(csv);
+  f << "side,source,placed_x,placed_y,placed_yaw,planned_x,planned_y,planned_yaw\n";
+  for (const StepRecord& s : r.step_log) {
+    const double yaw = s.support_world.z() + s.planned.yaw_rad;
+    const double m = s.support_world.z() + 0.5 * s.planned.yaw_rad, c = std::cos(m), sn = std::sin(m);
+    const double dx = s.planned.x_m + s.neutral.x(), dy = s.planned.y_m + s.neutral.y();
+    f << (s.side == Side::left ? 0 : 1) << "," << int(s.source) << "," << s.swing_world.x() << "," << s.swing_world.y() << ","
+      << s.swing_world.z() << "," << s.support_world.x() + c * dx - sn * dy << "," << s.support_world.y() + sn * dx + c * dy
+      << "," << yaw << "\n";
+  }
+}
+
+bool plots(const std::string& dir, const WalkResult& kick, const WalkResult& path, const WalkResult& dribble) {
+  write_paths(dir + "/motions_kick.csv", kick);
+  write_steps(dir + "/motions_kick_steps.csv", kick);
+  write_paths(dir + "/motions_path.csv", path);
+  write_steps(dir + "/motions_path_steps.csv", path);
+  write_paths(dir + "/motions_dribble.csv", dribble);
+  write_steps(dir + "/motions_dribble_steps.csv", dribble);
+  const std::string gp = dir + "/motions.gp";
+  std::ofstream g(gp);
+  g << "set datafile separator ','\nset terminal pngcairo size 1000,480 font ',10' noenhanced\nset key outside right\n"
+       "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n";
+  // A sole as a short heading arrow from its centre.
+  const auto soles = [&](const std::string& file, int xc, int yc, int yawc, const char* colour, const char* title) {
+    return "'" + file + "' using " + std::to_string(xc) + ":" + std::to_string(yc) + ":(0.05*cos($" + std::to_string(yawc) +
+           ")):(0.05*sin($" + std::to_string(yawc) + ")) with vectors head size 0.01,20 lc rgb '" + colour + "' title '" +
+           title + "'";
+  };
+  g << "set xrange [-0.1:1.3]\nset yrange [-0.3:0.3]\n";
+  g << "set output '" << dir << "/motions_kick.png'\nset title 'Kick from walking (seed 100): torso, ball, the soles placed'\n";
+  g << "plot '" << dir << "/motions_kick.csv' using 2:3 with lines lw 2 lc rgb '#8000a0' title 'torso', '' using 4:5 with "
+       "lines lw 2 lc rgb '#e07000' title 'ball', "
+    << soles(dir + "/motions_kick_steps.csv", 3, 4, 5, "#3070b0", "soles placed") << "\n";
+  g << "set output '" << dir << "/motions_path.png'\nset title 'Footstep path around a post and back (nominal): planned vs placed soles'\n";
+  g << "set xrange [-0.1:1.0]\nset yrange [-0.15:0.85]\n";
+  g << "set object 1 circle at 0.5,0.36 size 0.03 fc rgb '#808080' fs solid\n";  // the post, at the U-turn's centre
+  g << "plot '" << dir << "/motions_path.csv' using 2:3 with lines lw 1 lc rgb '#8000a0' title 'torso', "
+    << soles(dir + "/motions_path_steps.csv", 6, 7, 8, "#c07020", "planned") << ", "
+    << soles(dir + "/motions_path_steps.csv", 3, 4, 5, "#3070b0", "placed") << "\n";
+  g << "unset object 1\nset xrange [-0.7:0.5]\nset yrange [-0.1:1.6]\nset xtics 0.2\n";
+  g << "set output '" << dir << "/motions_dribble.png'\nset title 'Ortho-dribbling (seed 900): torso and ball'\n";
+  g << "plot '" << dir << "/motions_dribble.csv' using 2:3 with lines lw 2 lc rgb '#8000a0' title 'torso', '' using 4:5 with "
+       "lines lw 2 lc rgb '#e07000' title 'ball'\n";
+  g.close();
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
+  return std::system(("gnuplot '" + gp + "'").c_str()) == 0;
 }
 
 void replace_block(const std::string& file, const std::string& text) {
@@ -310,10 +385,13 @@ void replace_block(const std::string& file, const std::string& text) {
 int main(int argc, char** argv) {
   int kicks = 20, positionings = 50;
   bool only_dribble = false;
+  std::string out = "docs/img";
   std::string readme;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       kicks = positionings = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+      out = argv[++i];
     } else if (std::strcmp(argv[i], "--dribble") == 0) {
       only_dribble = true;
     } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
@@ -425,6 +503,15 @@ int main(int argc, char** argv) {
     md << buf;
     std::printf("dribble %s", buf);
     std::fflush(stdout);
+  }
+  {
+    WalkResult k, p, d;
+    kick_run(100, true, -1.0, &k);
+    path_run(0, false, &p);
+    dribble_run(900, &d);
+    const bool ok = plots(out, k, p, d);
+    md << "\n" << (ok ? "Plots" : "CSV (no gnuplot for the plots)") << " in `" << out
+       << "/`: motions_kick.png (seed 100), motions_path.png (nominal), motions_dribble.png (seed 900).\n";
   }
   md << "\nRegenerate: " << cmd << " (about 3 minutes on one core).\n";
   std::printf("\n%s", md.str().c_str());

@@ -192,6 +192,9 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
         const Eigen::Vector3d d = f.truth.p_World_sole[a] - f.truth.p_World_sole[b];
         const Vec3<double> n = a == 0 ? Vec3<double>(n_left - n_right) : Vec3<double>(n_right - n_left);
         rec.placed = {ev.side, c * d.x() + sn * d.y() - n.x(), -sn * d.x() + c * d.y() - n.y(), dyaw};
+        rec.swing_world = Eigen::Vector3d(f.truth.p_World_sole[a].x(), f.truth.p_World_sole[a].y(), ya);
+        rec.support_world = Eigen::Vector3d(f.truth.p_World_sole[b].x(), f.truth.p_World_sole[b].y(), yb);
+        rec.neutral = Eigen::Vector2d(n.x(), n.y());
         res.step_log.push_back(rec);
       }
       ++res.steps;

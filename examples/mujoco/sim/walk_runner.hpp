@@ -122,6 +122,8 @@ struct StepRecord {
   gait::StepSource source = gait::StepSource::command;
   std::uint32_t footstep_id = 0;
   gait::Footstep<double> planned{}, placed{};
+  Eigen::Vector3d swing_world = Eigen::Vector3d::Zero(), support_world = Eigen::Vector3d::Zero();  ///< soles: x, y, yaw
+  Eigen::Vector2d neutral = Eigen::Vector2d::Zero();  ///< the neutral spacing (swing − support), torso frame
 };
 
 struct WalkResult {
