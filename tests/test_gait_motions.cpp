@@ -22,6 +22,12 @@ template struct legkit::gait::FootstepParams<double>;
 template class legkit::gait::FootstepQueue<float, 4>;
 template struct legkit::gait::KickParams<float>;
 template struct legkit::gait::KickResult<double>;
+template struct legkit::gait::KickRequest<float>;
+template struct legkit::gait::QueuedStep<double>;
+template struct legkit::gait::PositioningResult<float>;
+template struct legkit::gait::DribbleParams<float>;
+template struct legkit::gait::DribbleParams<double>;
+template class legkit::gait::Walker<fumanoid::WalkAdaptor<float>, legkit::gait::DefaultPolicies<float>, 4, 4>;
 
 namespace {
 
