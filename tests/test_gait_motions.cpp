@@ -488,3 +488,38 @@ TEST_CASE_TEMPLATE("hostile motion requests for thousands of frames: targets fin
   CHECK(accepted > 20);
   CHECK(refused > 20);
 }
+
+TEST_CASE_TEMPLATE("positioning step while walking: the running step ends, the step is exact, then standing", S, float,
+                   double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  for (const Side expect : {Side::left, Side::right}) {
+    auto w = make<S>();
+    w.set_command({S(0.2), S(0), S(0.3)});
+    w.start();
+    int k = 0;
+    for (; k < 250; ++k) w.update(upright<S>(frame_s * k));
+    REQUIRE(w.state() == WalkerState::walking);
+    const S sg = expect == Side::left ? S(1) : S(-1);
+    const PositioningResult<S> r = w.positioning_step(S(0.05), sg * S(0.02), sg * S(0.1));
+    REQUIRE(r.status == FootstepStatus::ok);
+    CHECK(r.step.swing == expect);
+    int served = 0, stopped = 0;
+    for (; k < 700; ++k) {
+      const auto f = w.update(upright<S>(frame_s * k));
+      for (std::size_t e = 0; e < f.n_events; ++e) {
+        const WalkerEvent<S>& ev = f.events[e];
+        stopped += ev.kind == WalkerEventKind::stopped;
+        if (ev.kind != WalkerEventKind::step_completed || ev.source != StepSource::positioning) continue;
+        ++served;
+        const Footstep<S> m = measured(f, ev.side, robot);
+        CHECK(std::abs(m.x_m - r.step.x_m) < S(10) * tol<S>());
+        CHECK(std::abs(m.y_m - r.step.y_m) < S(10) * tol<S>());
+        CHECK(std::abs(m.yaw_rad - r.step.yaw_rad) < S(10) * tol<S>());
+      }
+    }
+    CHECK(served == 1);
+    CHECK(stopped == 1);
+    CHECK(w.state() == WalkerState::standing);
+    CHECK(w.parts().filter.value().norm() == S(0));
+  }
+}
