@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 
@@ -522,4 +523,56 @@ TEST_CASE_TEMPLATE("positioning step while walking: the running step ends, the s
     CHECK(w.state() == WalkerState::standing);
     CHECK(w.parts().filter.value().norm() == S(0));
   }
+}
+
+namespace {
+template <class S> struct PreviewPolicies : OpenLoop<S> {
+  using WeightShift = PreviewSway<S>;
+};
+}  // namespace
+
+template class legkit::gait::PreviewSway<float>;
+template class legkit::gait::PreviewSway<double, 128>;
+
+TEST_CASE_TEMPLATE("preview sway: toward the support foot, continuous, centred when the walk stops", S, float, double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  WalkerParts<PreviewPolicies<S>> parts;
+  ExponentialSmoothingParams<S> fp;
+  fp.alpha.setZero();
+  parts.filter = ExponentialSmoothing<S>(fp);
+  parts.weight_shift = PreviewSway<S>(robot.com_height(), S(frame_s));
+  REQUIRE(parts.weight_shift.ok());
+  CHECK_FALSE(PreviewSway<S>{}.ok());  // no design: no shift
+  Walker<fumanoid::WalkAdaptor<S>, PreviewPolicies<S>> w(robot, {}, parts);
+  const S half = std::abs(robot.neutral_sole(Side::left).y() - robot.neutral_sole(Side::right).y()) / S(2);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 16; ++i) {  // seeded footsteps (a full queue), forward and sideways-outward
+    const Side side = i % 2 ? Side::right : Side::left;
+    const S sg = side == Side::left ? S(1) : S(-1);
+    REQUIRE(w.push_footstep({side, S(0.06 * u(rng)), sg * S(0.02 * u(rng)), S(0)}) == FootstepStatus::ok);
+  }
+  Vec<S, 2> prev = Vec<S, 2>::Zero();
+  S max_jump = S(0), shift_at_stop = S(1);
+  int toward = 0, mid = 0, stopped = 0;
+  for (int k = 0; k < 1600; ++k) {
+    const auto f = w.update(upright<S>(frame_s * k));
+    REQUIRE(inside<S, fumanoid::BODY_DOF>(f.q, robot.lower(), robot.upper()));
+    max_jump = std::max(max_jump, (f.torso_shift_m - prev).norm());
+    if (f.state == WalkerState::stopping) shift_at_stop = f.torso_shift_m.norm();  // the closing step's last frame wins
+    prev = f.torso_shift_m;
+    for (std::size_t e = 0; e < f.n_events; ++e)
+      if (f.events[e].kind == WalkerEventKind::stopped) ++stopped;
+    if (f.state == WalkerState::walking && std::abs(f.step_progress - S(0.5)) < S(0.02)) {
+      ++mid;
+      const S sup_y = f.swing == Side::left ? S(-1) : S(1);  // the support foot's side
+      if (f.torso_shift_m.y() * sup_y > S(0)) ++toward;
+      CHECK(std::abs(f.torso_shift_m.y()) < half);
+    }
+  }
+  CHECK(mid > 15);
+  CHECK(toward == mid);            // at mid-step the torso is over the support foot's side
+  CHECK(max_jump < S(0.004));      // no jump: under 4 mm a frame, across step boundaries too
+  CHECK(stopped == 1);
+  CHECK(shift_at_stop < S(0.002));  // centred when the walker stands
 }

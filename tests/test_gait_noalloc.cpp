@@ -20,6 +20,7 @@ std::atomic<long> g_eigen_mallocs{0};
     if (!(x)) ++g_eigen_mallocs;   \
   } while (false)
 
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
@@ -118,13 +119,21 @@ template <class W> double motion_frames(W& w, Listener& l) {
 }
 }  // namespace
 
+template <class S> struct PreviewPolicies : gait::DefaultPolicies<S> {
+  using WeightShift = gait::PreviewSway<S>;
+};
+
 TEST_CASE_TEMPLATE("no heap allocation with footsteps, kicks, positioning steps and dribbling", S, float, double) {
   const fumanoid::WalkAdaptor<S> fu;
   gait::Walker<fumanoid::WalkAdaptor<S>> a(fu);
-  Listener la;
+  gait::WalkerParts<PreviewPolicies<S>> parts;  // the preview sway's gains are designed here, before the frames
+  parts.weight_shift = gait::PreviewSway<S>(fu.com_height());
+  REQUIRE(parts.weight_shift.ok());
+  gait::Walker<fumanoid::WalkAdaptor<S>, PreviewPolicies<S>> b(fu, {}, parts);
+  Listener la, lb;
   const long new_before = g_new_calls.load();
   Eigen::internal::set_is_malloc_allowed(false);
-  const double sink = motion_frames(a, la);
+  const double sink = motion_frames(a, la) + motion_frames(b, lb);
   Eigen::internal::set_is_malloc_allowed(true);
   const long new_calls = g_new_calls.load() - new_before;
   INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
@@ -132,6 +141,7 @@ TEST_CASE_TEMPLATE("no heap allocation with footsteps, kicks, positioning steps 
   CHECK(g_eigen_mallocs.load() == 0);
   CHECK(std::isfinite(sink));
   CHECK(la.n > 50);
+  CHECK(lb.n > 50);
 }
 
 TEST_CASE("the witnesses work: a dynamic Eigen matrix and a std::vector are counted") {

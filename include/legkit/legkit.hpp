@@ -75,6 +75,7 @@
 #include "legkit/gait/lift.hpp"
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/phase_clock.hpp"
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/sagittal.hpp"
 #include "legkit/gait/stabilizer.hpp"
 #include "legkit/gait/step_plan.hpp"

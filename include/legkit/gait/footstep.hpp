@@ -157,6 +157,8 @@ template <class Scalar_, std::size_t Capacity = 16> class FootstepQueue {
   }
   /// The front entry; only valid when !empty().
   [[nodiscard]] const Entry& front() const noexcept { return items_[head_]; }
+  /// The i-th entry from the front; only valid when i < size().
+  [[nodiscard]] const Entry& at(std::size_t i) const noexcept { return items_[(head_ + i) % Capacity]; }
   void pop() noexcept {
     if (size_ == 0) return;
     head_ = (head_ + 1) % Capacity;

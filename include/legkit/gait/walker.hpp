@@ -638,6 +638,56 @@ class Walker {
     o.y += legkit::detail::clamp(ty - o.y, -step, step);
   }
 
+  /// The support sole now and the coming support soles (WeightShiftInput),
+  /// from the running plan and the queue (footstep mode) or the running plan.
+  void landings(WeightShiftInput<Scalar>& in, const Scalar& dt, const Scalar& u) const noexcept {
+    in.dt_s = dt;
+    const Side sw = clock_.swing_side(), sup = sw == Side::left ? Side::right : Side::left;
+    const Odometry<Scalar> s = sole(sup, offset(clock_.leg(sup), u));
+    in.support_sole = Vec<Scalar, 2>(s.x, s.y);
+    Vec<Scalar, 2> at = Vec<Scalar, 2>::Zero();
+    auto land = [&](const StepPlan<Scalar>& p, Side side) {
+      const Side other = side == Side::left ? Side::right : Side::left;
+      const Footstep<Scalar> pl = placement(p, side), n = relative(sole(side, Offset{}), sole(other, Offset{}));
+      at += Vec<Scalar, 2>(pl.x_m + n.x_m, pl.y_m + n.y_m);
+      in.landing[in.n_landing++] = at;
+    };
+    in.n_landing = 0;
+    in.stops = false;
+    land(plan_, sw);
+    if (state_ == WalkerState::stopping) {  // the closing step runs: then standing
+      in.stops = true;
+      return;
+    }
+    Side side = sup;
+    auto next = [&](const StepPlan<Scalar>& p) {
+      land(p, side);
+      side = side == Side::left ? Side::right : Side::left;
+    };
+    const std::size_t max = WeightShiftInput<Scalar>::max_landings;
+    if (stop_requested_) {  // this step, the closing step, standing
+      next(StepPlan<Scalar>{});
+      in.stops = true;
+      return;
+    }
+    const bool queued = footstep_mode_ || !queue_.empty();
+    if (!queued) {
+      while (in.n_landing < max) next(plan_);
+      return;
+    }
+    bool stand = footstep_mode_ && params_.footsteps.empty_queue == EmptyQueue::stand;
+    for (std::size_t i = 0; i < queue_.size() && in.n_landing < max; ++i) {
+      next(plan_for(queue_.at(i).step).plan);
+      stand = stand || queue_.at(i).then_stand;
+    }
+    if (stand && in.n_landing < max) {  // the closing step, then standing
+      next(StepPlan<Scalar>{});
+      in.stops = true;
+      return;
+    }
+    while (in.n_landing < max) next(footstep_mode_ ? StepPlan<Scalar>{} : plan_);
+  }
+
   static KickResult<Scalar> refuse(KickResult<Scalar> k, KickStatus s) noexcept {
     k.status = s;
     return k;
@@ -678,6 +728,7 @@ class Walker {
       in.com_height_m = robot_.com_height();
       in.scale = scale_;
       in.plan = plan_;
+      if constexpr (requires { P::WeightShift::wants_footsteps; }) landings(in, dt, u);
       shift = parts_.weight_shift.shift(in);
       if (!legkit::detail::all_finite(shift)) shift.setZero();
     }

@@ -9,8 +9,10 @@
 #include "legkit/gait/phase_clock.hpp"
 #include "legkit/gait/step_plan.hpp"
 
+#include <array>
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 
 namespace legkit::gait {
 
@@ -24,6 +26,19 @@ template <class Scalar_> struct WeightShiftInput {
   Scalar_ com_height_m = Scalar_(0);
   Scalar_ scale = Scalar_(1);                ///< 0..1: the slow start's ramp (thesis §7)
   StepPlan<Scalar_> plan{};
+  /// Only for policies that declare `static constexpr bool wants_footsteps`
+  /// (others get zeros, at no cost): the frame time, the support sole's place
+  /// in the torso frame (x, y, without the shift), and where the coming steps
+  /// put the support sole, relative to the current one (x, y, yaw ignored):
+  /// landing[0] the current swing foot's landing, then each queued footstep
+  /// (footstep mode) or the running plan repeated.
+  static constexpr std::size_t max_landings = 8;
+  Scalar_ dt_s = Scalar_(0);
+  Vec<Scalar_, 2> support_sole = Vec<Scalar_, 2>::Zero();
+  std::array<Vec<Scalar_, 2>, max_landings> landing{};
+  std::size_t n_landing = 0;
+  /// The walk stops after the last landing: both feet down, the ZMP between them.
+  bool stops = false;
 };
 
 /// A type W models WeightShift if `w.shift(in)` (noexcept; may keep state)
