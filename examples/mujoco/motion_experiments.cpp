@@ -3,7 +3,7 @@
 // a footstep path around a post and back. Seeded; every figure with its run
 // count and seeds.
 //
-//   motion_experiments [--runs N] [--out DIR] [--dribble] [--readme FILE]
+//   motion_experiments [--runs N] [--out DIR] [--dribble | --path] [--readme FILE]
 //
 // --runs: kicks and positioning steps per experiment (default 20 kicks, 50
 // positioning steps; N sets both); --readme: replace the block between
@@ -190,9 +190,11 @@ struct PathOutcome {
   bool fell = false, completed = false;
   int planned = 0, events = 0, duplicate_or_missing = 0;
   double err_mean_m = 0.0, err_max_m = 0.0, yaw_err_max_deg = 0.0, end_from_start_m = 0.0, end_yaw_deg = 0.0;
+  double on_time = 0.0, impact_err_ms = 0.0;
 };
 
-PathOutcome path_run(std::uint32_t seed, bool perturbed, WalkResult* out = nullptr) {
+PathOutcome path_run(std::uint32_t seed, bool perturbed, WalkResult* out = nullptr,
+                     WeightShiftKind shift = WeightShiftKind::lipm) {
   const std::vector<gait::Footstep<double>> plan = post_path();
   auto next = std::make_shared<std::size_t>(0);
   WalkSetup setup;
@@ -201,6 +203,7 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed, WalkResult* out = nullp
   setup.perturb.seed = seed;
   setup.perturb.yaw_deg = 0.0;
   setup.keep_log = out != nullptr;
+  setup.weight_shift = shift;
   setup.behaviour = [next, plan](WalkControl& w) {
     // A planner keeping three steps ahead of the walker.
     while (*next < plan.size() && w.footsteps_queued + w.footsteps.size() < 3) w.footsteps.push_back(plan[(*next)++]);
@@ -230,6 +233,9 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed, WalkResult* out = nullp
   o.err_mean_m = e.mean();
   o.err_max_m = e.max();
   o.end_from_start_m = (r.p_end - r.p_start).head<2>().norm();
+  const int timed = r.timing[1] + r.timing[2] + r.timing[3] + r.timing[4];
+  o.on_time = timed > 0 ? double(r.timing[1]) / timed : 0.0;
+  o.impact_err_ms = 1e3 * r.impact_error_mean_abs_s;
   o.end_yaw_deg = std::remainder(r.yaw_end - r.yaw_start, 2.0 * pi) * 180.0 / pi;
   return o;
 }
@@ -387,11 +393,14 @@ int main(int argc, char** argv) {
   bool only_dribble = false;
   std::string out = "docs/img";
   std::string readme;
+  bool only_path = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       kicks = positionings = std::max(1, std::atoi(argv[++i]));
     } else if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
       out = argv[++i];
+    } else if (std::strcmp(argv[i], "--path") == 0) {
+      only_path = true;
     } else if (std::strcmp(argv[i], "--dribble") == 0) {
       only_dribble = true;
     } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
@@ -405,7 +414,7 @@ int main(int argc, char** argv) {
   char buf[512];
   const std::string cmd = "`build/release/examples/mujoco/motion_experiments --readme README.md`";
 
-  if (only_dribble) kicks = positionings = 0;
+  if (only_dribble || only_path) kicks = positionings = 0;
   // Kicks vs walking into the ball, same seeds.
   int accepted = 0, touched = 0, falls_k = 0, falls_w = 0;
   Stats travel_k, travel_w, fwd_k, fwd_w, dir_k, speed_k, speed_w;
@@ -476,25 +485,27 @@ int main(int argc, char** argv) {
   // The footstep path.
   md << "A footstep path (" << post_path().size()
      << " steps: 0.5 m out, a U-turn around a post, back; a planner keeps three steps queued), nominal and with seeded "
-        "servo-zero and friction perturbations (seeds 1–4):\n\n";
-  md << "| run | events / planned | each step once | placement error, mean / max, mm | yaw error max, ° | end: from start, m / yaw, ° | fall |\n|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i < (only_dribble ? 0 : 5); ++i) {
-    const PathOutcome p = path_run(std::uint32_t(i), i > 0);
-    std::snprintf(buf, sizeof buf, "| %s | %d / %d | %s | %.1f / %.1f | %.1f | %.2f / %.0f | %s |\n",
-                  i == 0 ? "nominal" : ("seed " + std::to_string(i)).c_str(), p.events, p.planned,
-                  p.duplicate_or_missing == 0 ? "yes" : "no", 1e3 * p.err_mean_m, 1e3 * p.err_max_m, p.yaw_err_max_deg,
-                  p.end_from_start_m, p.end_yaw_deg, p.fell ? "yes" : "no");
-    md << buf;
-    std::printf("path %d: %s", i, buf);
-    std::fflush(stdout);
-  }
+        "servo-zero and friction perturbations (seeds 1–4); the walker's LIPM sway against the preview-control sway "
+        "(`gait/preview_sway.hpp`: the ZMP reference along the queued footsteps, the thesis' future work):\n\n";
+  md << "| weight shift | run | events / planned | each step once | placement error, mean / max, mm | yaw error max, ° | end: from start, m / yaw, ° | impacts on time, % / mean \\|error\\|, ms | fall |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const WeightShiftKind shift : {WeightShiftKind::lipm, WeightShiftKind::preview})
+    for (int i = 0; i < (only_dribble ? 0 : 5); ++i) {
+      const PathOutcome p = path_run(std::uint32_t(i), i > 0, nullptr, shift);
+      std::snprintf(buf, sizeof buf, "| %s | %s | %d / %d | %s | %.1f / %.1f | %.1f | %.2f / %.0f | %.0f / %.1f | %s |\n",
+                    to_string(shift), i == 0 ? "nominal" : ("seed " + std::to_string(i)).c_str(), p.events, p.planned,
+                    p.duplicate_or_missing == 0 ? "yes" : "no", 1e3 * p.err_mean_m, 1e3 * p.err_max_m, p.yaw_err_max_deg,
+                    p.end_from_start_m, p.end_yaw_deg, 100.0 * p.on_time, p.impact_err_ms, p.fell ? "yes" : "no");
+      md << buf;
+      std::printf("path %d: %s", i, buf);
+      std::fflush(stdout);
+    }
   // Ortho-dribbling.
   md << "\nOrtho-dribbling (5 runs, seeds 900–904; ball start ±1 cm; walking left at the dribbling limit "
      << gait::DribbleParams<double>{}.max_vy << " m/s, right foot " << gait::DribbleParams<double>{}.stagger_m * 100
      << " cm ahead, left one as far behind, stance 2 × " << gait::DribbleParams<double>{}.narrow_m * 1000
      << " mm narrower; a run ends at 30 s, a fall, or the ball lost):\n\n";
   md << "| seed | ball pushed sideways, m | ball forward, m | robot sideways, m | time, s | ball speed, cm/s | lost | fall |\n|---|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < (only_path ? 0 : 5); ++i) {
     const std::uint32_t seed = 900 + std::uint32_t(i);
     const DribbleOutcome d = dribble_run(seed);
     std::snprintf(buf, sizeof buf, "| %u | %.2f | %.2f | %.2f | %.1f | %.1f | %s | %s |\n", seed, d.ball_sideways_m,
@@ -504,7 +515,7 @@ int main(int argc, char** argv) {
     std::printf("dribble %s", buf);
     std::fflush(stdout);
   }
-  {
+  if (!only_path) {
     WalkResult k, p, d;
     kick_run(100, true, -1.0, &k);
     path_run(0, false, &p);

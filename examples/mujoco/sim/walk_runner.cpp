@@ -2,6 +2,7 @@
 
 #include "robots.hpp"
 
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
@@ -16,7 +17,9 @@
 namespace legkit::sim {
 
 const char* to_string(WalkRobot r) { return r == WalkRobot::fumanoid ? "FUmanoid" : "OP3"; }
-const char* to_string(WeightShiftKind k) { return k == WeightShiftKind::lipm ? "LIPM sway" : "sine sway"; }
+const char* to_string(WeightShiftKind k) {
+  return k == WeightShiftKind::lipm ? "LIPM sway" : k == WeightShiftKind::sine ? "sine sway" : "preview control";
+}
 
 gait::WalkerParams<double> walk_params(WalkRobot r) {
   gait::WalkerParams<double> p;  // 4 steps/s (thesis §8), 2 cm lift, slow start of 4 steps
@@ -36,6 +39,9 @@ namespace {
 template <class S> struct LipmPolicies : gait::DefaultPolicies<S> {};
 template <class S> struct SinePolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::SineSway<S>;
+};
+template <class S> struct PreviewPolicies : gait::DefaultPolicies<S> {
+  using WeightShift = gait::PreviewSway<S>;
 };
 
 /// Where the robot's four foot sensors sit relative to its sole point (foot frame).
@@ -316,6 +322,8 @@ WalkResult run_robot(Simulation& sim, const Adaptor& robot, const WalkSetup& set
   gait::WalkerParts<P> parts;
   if constexpr (requires { parts.weight_shift.amplitude_m; }) parts.weight_shift.amplitude_m = setup.sine_sway_m;
   if constexpr (requires { parts.weight_shift.gain; }) parts.weight_shift.gain = setup.lipm_gain;
+  if constexpr (requires { parts.weight_shift.ok(); })
+    parts.weight_shift = gait::PreviewSway<S>(robot.com_height(), S(1.0 / setup.frame_rate_hz));
   FootContactParams<S> cp;  // calibrated as before a match (thesis §4.2.1): the cells' offsets, the weight
   cp.cell_offset_N = sim.load_cell_offsets_N();
   cp.loaded_start_N = {weight_N, weight_N};
@@ -354,6 +362,7 @@ WalkResult run_walk(const WalkSetup& setup_in) {
     if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
     const fumanoid::WalkAdaptor<double> robot(g);
     const double weight = fumanoid::total_mass(g) * gravity_v<double>;
+    if (setup.weight_shift == WeightShiftKind::preview) return run_robot<PreviewPolicies>(sim, robot, setup, weight);
     return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                        : run_robot<SinePolicies>(sim, robot, setup, weight);
   }
@@ -362,6 +371,7 @@ WalkResult run_walk(const WalkSetup& setup_in) {
   if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
   const op3::WalkAdaptor<double> robot;
   const double weight = op3::make_robot<double>().total_mass * gravity_v<double>;
+  if (setup.weight_shift == WeightShiftKind::preview) return run_robot<PreviewPolicies>(sim, robot, setup, weight);
   return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                      : run_robot<SinePolicies>(sim, robot, setup, weight);
 }

@@ -27,7 +27,7 @@ enum class WalkRobot { fumanoid, op3 };
 const char* to_string(WalkRobot r);
 
 /// The weight-shift policy of the run (gait/weight_shift.hpp).
-enum class WeightShiftKind { lipm, sine };
+enum class WeightShiftKind { lipm, sine, preview };  ///< preview: gait/preview_sway.hpp
 const char* to_string(WeightShiftKind k);
 
 /// Seeded perturbations of a run (the straight-walk test): each servo's zero
