@@ -82,41 +82,45 @@ TEST_CASE("a kick from walking moves the ball further forward than walking into 
   CHECK(kick_steps >= 2);
 }
 
-TEST_CASE("a footstep plan completes with exactly one event per step, placed as planned, no fall") {
-  std::vector<gait::Footstep<double>> plan;
-  for (int k = 0; k < 8; ++k) plan.push_back({k % 2 ? Side::right : Side::left, 0.05, 0.0, 0.0});
-  for (int k = 0; k < 4; ++k) {  // a left turn: the left foot opens, the right closes
-    plan.push_back({Side::left, 0.03, 0.0, 0.2});
-    plan.push_back({Side::right, 0.03, 0.0, 0.0});
+TEST_CASE("a footstep plan completes with exactly one event per step, placed as planned, no fall (LIPM and preview sway)") {
+  for (const WeightShiftKind shift : {WeightShiftKind::lipm, WeightShiftKind::preview}) {
+    CAPTURE(to_string(shift));
+    std::vector<gait::Footstep<double>> plan;
+    for (int k = 0; k < 8; ++k) plan.push_back({k % 2 ? Side::right : Side::left, 0.05, 0.0, 0.0});
+    for (int k = 0; k < 4; ++k) {  // a left turn: the left foot opens, the right closes
+      plan.push_back({Side::left, 0.03, 0.0, 0.2});
+      plan.push_back({Side::right, 0.03, 0.0, 0.0});
+    }
+    plan.push_back({Side::left, 0.0, 0.03, 0.0});  // a step sideways, outward
+    plan.push_back({Side::right, 0.0, 0.0, 0.0});
+    auto next = std::make_shared<std::size_t>(0);
+    WalkSetup setup;
+    setup.duration_s = 15.0;
+    setup.weight_shift = shift;
+    setup.behaviour = [next, plan](WalkControl& w) {
+      while (*next < plan.size() && w.footsteps_queued + w.footsteps.size() < 3) w.footsteps.push_back(plan[(*next)++]);
+      if (*next == plan.size() && w.footsteps_queued == 0 && w.state == gait::WalkerState::standing && w.steps > 0)
+        w.end_run = true;
+    };
+    const WalkResult r = run_walk(setup);
+    CHECK_FALSE(r.fell);
+    std::vector<int> seen(plan.size(), 0);
+    std::uint32_t first = 0;
+    double worst = 0.0;
+    for (const StepRecord& s : r.step_log) {
+      if (s.source != gait::StepSource::footstep) continue;
+      if (first == 0) first = s.footstep_id;
+      const std::size_t i = s.footstep_id - first;
+      REQUIRE(i < plan.size());
+      ++seen[i];
+      CHECK(s.side == plan[i].swing);
+      CHECK(std::abs(s.planned.x_m - plan[i].x_m) < 1e-9);  // the walker's plan is the footstep
+      worst = std::max(worst, std::hypot(s.placed.x_m - s.planned.x_m, s.placed.y_m - s.planned.y_m));
+    }
+    for (std::size_t i = 0; i < plan.size(); ++i) CHECK(seen[i] == 1);
+    INFO("worst placement error " << worst << " m");
+    CHECK(worst < 0.015);  // within a tenth of the foot's length
   }
-  plan.push_back({Side::left, 0.0, 0.03, 0.0});  // a step sideways, outward
-  plan.push_back({Side::right, 0.0, 0.0, 0.0});
-  auto next = std::make_shared<std::size_t>(0);
-  WalkSetup setup;
-  setup.duration_s = 15.0;
-  setup.behaviour = [next, plan](WalkControl& w) {
-    while (*next < plan.size() && w.footsteps_queued + w.footsteps.size() < 3) w.footsteps.push_back(plan[(*next)++]);
-    if (*next == plan.size() && w.footsteps_queued == 0 && w.state == gait::WalkerState::standing && w.steps > 0)
-      w.end_run = true;
-  };
-  const WalkResult r = run_walk(setup);
-  CHECK_FALSE(r.fell);
-  std::vector<int> seen(plan.size(), 0);
-  std::uint32_t first = 0;
-  double worst = 0.0;
-  for (const StepRecord& s : r.step_log) {
-    if (s.source != gait::StepSource::footstep) continue;
-    if (first == 0) first = s.footstep_id;
-    const std::size_t i = s.footstep_id - first;
-    REQUIRE(i < plan.size());
-    ++seen[i];
-    CHECK(s.side == plan[i].swing);
-    CHECK(std::abs(s.planned.x_m - plan[i].x_m) < 1e-9);  // the walker's plan is the footstep
-    worst = std::max(worst, std::hypot(s.placed.x_m - s.planned.x_m, s.placed.y_m - s.planned.y_m));
-  }
-  for (std::size_t i = 0; i < plan.size(); ++i) CHECK(seen[i] == 1);
-  INFO("worst placement error " << worst << " m");
-  CHECK(worst < 0.015);  // within a tenth of the foot's length
 }
 
 TEST_CASE("a positioning step lands where it was sent; then the robot stands still") {
