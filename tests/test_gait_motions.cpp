@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 
@@ -22,6 +23,12 @@ template struct legkit::gait::FootstepParams<double>;
 template class legkit::gait::FootstepQueue<float, 4>;
 template struct legkit::gait::KickParams<float>;
 template struct legkit::gait::KickResult<double>;
+template struct legkit::gait::KickRequest<float>;
+template struct legkit::gait::QueuedStep<double>;
+template struct legkit::gait::PositioningResult<float>;
+template struct legkit::gait::DribbleParams<float>;
+template struct legkit::gait::DribbleParams<double>;
+template class legkit::gait::Walker<fumanoid::WalkAdaptor<float>, legkit::gait::DefaultPolicies<float>, 4, 4>;
 
 namespace {
 
@@ -433,4 +440,139 @@ TEST_CASE_TEMPLATE("ortho-dribbling: bad parameters and a fall are refused", S, 
   }
   REQUIRE(w.state() == WalkerState::fallen);
   CHECK(w.dribble(DribbleParams<S>{}) == DribbleStatus::fallen);
+}
+
+TEST_CASE_TEMPLATE("hostile motion requests for thousands of frames: targets finite and inside the limits", S, float,
+                   double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  auto w = make<S>();
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), p(0.0, 1.0);
+  const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
+  auto value = [&](double scale) -> S {  // mostly plausible, sometimes absurd or non-finite
+    const double r = p(rng);
+    if (r < 0.05) return nan;
+    if (r < 0.08) return inf;
+    if (r < 0.15) return S(1e6 * u(rng));
+    return S(scale * u(rng));
+  };
+  std::size_t refused = 0, accepted = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const double r = p(rng);
+    if (r < 0.03) {
+      const FootstepStatus st = w.push_footstep({p(rng) < 0.5 ? Side::left : Side::right, value(0.1), value(0.05), value(0.3)});
+      (st == FootstepStatus::ok ? accepted : refused) += 1;
+    } else if (r < 0.04) {
+      const PositioningResult<S> pr = w.positioning_step(value(0.1), value(0.05), value(0.3));
+      (pr.accepted() ? accepted : refused) += 1;
+      if (pr.accepted()) CHECK(w.params().footsteps.reachable(pr.step));
+    } else if (r < 0.07) {
+      const KickResult<S> kr = w.kick({value(0.4), value(0.1), KickFoot::nearer});
+      (kr.accepted() ? accepted : refused) += 1;
+    } else if (r < 0.075) {
+      DribbleParams<S> dp;
+      dp.stagger_m = value(0.04);
+      (w.dribble(dp) == DribbleStatus::ok ? accepted : refused) += 1;
+    } else if (r < 0.08) {
+      w.stop_dribble();
+    } else if (r < 0.09) {
+      w.set_command({value(0.3), value(0.1), value(0.5)});
+    } else if (r < 0.095) {
+      w.start();
+    } else if (r < 0.097) {
+      w.stop();
+    }
+    const auto f = w.update(upright<S>(0.01 * k));
+    REQUIRE(inside<S, fumanoid::BODY_DOF>(f.q, robot.lower(), robot.upper()));
+    CHECK(f.footsteps_queued <= w.footsteps().capacity());
+  }
+  CHECK(accepted > 20);
+  CHECK(refused > 20);
+}
+
+TEST_CASE_TEMPLATE("positioning step while walking: the running step ends, the step is exact, then standing", S, float,
+                   double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  for (const Side expect : {Side::left, Side::right}) {
+    auto w = make<S>();
+    w.set_command({S(0.2), S(0), S(0.3)});
+    w.start();
+    int k = 0;
+    for (; k < 250; ++k) w.update(upright<S>(frame_s * k));
+    REQUIRE(w.state() == WalkerState::walking);
+    const S sg = expect == Side::left ? S(1) : S(-1);
+    const PositioningResult<S> r = w.positioning_step(S(0.05), sg * S(0.02), sg * S(0.1));
+    REQUIRE(r.status == FootstepStatus::ok);
+    CHECK(r.step.swing == expect);
+    int served = 0, stopped = 0;
+    for (; k < 700; ++k) {
+      const auto f = w.update(upright<S>(frame_s * k));
+      for (std::size_t e = 0; e < f.n_events; ++e) {
+        const WalkerEvent<S>& ev = f.events[e];
+        stopped += ev.kind == WalkerEventKind::stopped;
+        if (ev.kind != WalkerEventKind::step_completed || ev.source != StepSource::positioning) continue;
+        ++served;
+        const Footstep<S> m = measured(f, ev.side, robot);
+        CHECK(std::abs(m.x_m - r.step.x_m) < S(10) * tol<S>());
+        CHECK(std::abs(m.y_m - r.step.y_m) < S(10) * tol<S>());
+        CHECK(std::abs(m.yaw_rad - r.step.yaw_rad) < S(10) * tol<S>());
+      }
+    }
+    CHECK(served == 1);
+    CHECK(stopped == 1);
+    CHECK(w.state() == WalkerState::standing);
+    CHECK(w.parts().filter.value().norm() == S(0));
+  }
+}
+
+namespace {
+template <class S> struct PreviewPolicies : OpenLoop<S> {
+  using WeightShift = PreviewSway<S>;
+};
+}  // namespace
+
+template class legkit::gait::PreviewSway<float>;
+template class legkit::gait::PreviewSway<double, 128>;
+
+TEST_CASE_TEMPLATE("preview sway: toward the support foot, continuous, centred when the walk stops", S, float, double) {
+  const fumanoid::WalkAdaptor<S> robot;
+  WalkerParts<PreviewPolicies<S>> parts;
+  ExponentialSmoothingParams<S> fp;
+  fp.alpha.setZero();
+  parts.filter = ExponentialSmoothing<S>(fp);
+  parts.weight_shift = PreviewSway<S>(robot.com_height(), S(frame_s));
+  REQUIRE(parts.weight_shift.ok());
+  CHECK_FALSE(PreviewSway<S>{}.ok());  // no design: no shift
+  Walker<fumanoid::WalkAdaptor<S>, PreviewPolicies<S>> w(robot, {}, parts);
+  const S half = std::abs(robot.neutral_sole(Side::left).y() - robot.neutral_sole(Side::right).y()) / S(2);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 16; ++i) {  // seeded footsteps (a full queue), forward and sideways-outward
+    const Side side = i % 2 ? Side::right : Side::left;
+    const S sg = side == Side::left ? S(1) : S(-1);
+    REQUIRE(w.push_footstep({side, S(0.06 * u(rng)), sg * S(0.02 * u(rng)), S(0)}) == FootstepStatus::ok);
+  }
+  Vec<S, 2> prev = Vec<S, 2>::Zero();
+  S max_jump = S(0), shift_at_stop = S(1);
+  int toward = 0, mid = 0, stopped = 0;
+  for (int k = 0; k < 1600; ++k) {
+    const auto f = w.update(upright<S>(frame_s * k));
+    REQUIRE(inside<S, fumanoid::BODY_DOF>(f.q, robot.lower(), robot.upper()));
+    max_jump = std::max(max_jump, (f.torso_shift_m - prev).norm());
+    if (f.state == WalkerState::stopping) shift_at_stop = f.torso_shift_m.norm();  // the closing step's last frame wins
+    prev = f.torso_shift_m;
+    for (std::size_t e = 0; e < f.n_events; ++e)
+      if (f.events[e].kind == WalkerEventKind::stopped) ++stopped;
+    if (f.state == WalkerState::walking && std::abs(f.step_progress - S(0.5)) < S(0.02)) {
+      ++mid;
+      const S sup_y = f.swing == Side::left ? S(-1) : S(1);  // the support foot's side
+      if (f.torso_shift_m.y() * sup_y > S(0)) ++toward;
+      CHECK(std::abs(f.torso_shift_m.y()) < half);
+    }
+  }
+  CHECK(mid > 15);
+  CHECK(toward == mid);            // at mid-step the torso is over the support foot's side
+  CHECK(max_jump < S(0.004));      // no jump: under 4 mm a frame, across step boundaries too
+  CHECK(stopped == 1);
+  CHECK(shift_at_stop < S(0.002));  // centred when the walker stands
 }

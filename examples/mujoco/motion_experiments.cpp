@@ -3,7 +3,7 @@
 // a footstep path around a post and back. Seeded; every figure with its run
 // count and seeds.
 //
-//   motion_experiments [--runs N] [--readme FILE]
+//   motion_experiments [--runs N] [--out DIR] [--dribble | --path] [--readme FILE]
 //
 // --runs: kicks and positioning steps per experiment (default 20 kicks, 50
 // positioning steps; N sets both); --readme: replace the block between
@@ -62,7 +62,7 @@ struct KickOutcome {
 
 /// Walk toward a ball at a seeded place; kick (or, baseline, just walk on
 /// and stop at the same times as the kick run did: t_accept).
-KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
+KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0, WalkResult* out = nullptr) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(0.30, 0.60), uy(-0.03, 0.03), side(0.0, 1.0);
   const double foot_y = side(rng) < 0.5 ? 0.05 : -0.05;  // in front of the left or the right foot
@@ -83,6 +83,7 @@ KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
   WalkSetup setup;
   setup.ball = ball;
   setup.duration_s = 9.0;
+  setup.keep_log = out != nullptr;
   setup.behaviour = [st, kick](WalkControl& w) {
     if (w.state == gait::WalkerState::standing && w.steps == 0) w.start = true;
     w.command = WalkCommand<double>(walk_speed, 0.0, 0.0);
@@ -106,6 +107,7 @@ KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0) {
     st->requested = w.kick.has_value();
   };
   const WalkResult r = run_walk(setup);
+  if (out) *out = r;
   KickOutcome o;
   o.accepted = kick && st->accepted;
   o.t_accept = st->t_accept;
@@ -188,9 +190,11 @@ struct PathOutcome {
   bool fell = false, completed = false;
   int planned = 0, events = 0, duplicate_or_missing = 0;
   double err_mean_m = 0.0, err_max_m = 0.0, yaw_err_max_deg = 0.0, end_from_start_m = 0.0, end_yaw_deg = 0.0;
+  double on_time = 0.0, impact_err_ms = 0.0;
 };
 
-PathOutcome path_run(std::uint32_t seed, bool perturbed) {
+PathOutcome path_run(std::uint32_t seed, bool perturbed, WalkResult* out = nullptr,
+                     WeightShiftKind shift = WeightShiftKind::lipm) {
   const std::vector<gait::Footstep<double>> plan = post_path();
   auto next = std::make_shared<std::size_t>(0);
   WalkSetup setup;
@@ -198,6 +202,8 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed) {
   setup.perturb.enabled = perturbed;
   setup.perturb.seed = seed;
   setup.perturb.yaw_deg = 0.0;
+  setup.keep_log = out != nullptr;
+  setup.weight_shift = shift;
   setup.behaviour = [next, plan](WalkControl& w) {
     // A planner keeping three steps ahead of the walker.
     while (*next < plan.size() && w.footsteps_queued + w.footsteps.size() < 3) w.footsteps.push_back(plan[(*next)++]);
@@ -206,6 +212,7 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed) {
       w.end_run = true;
   };
   const WalkResult r = run_walk(setup);
+  if (out) *out = r;
   PathOutcome o;
   o.fell = r.fell;
   o.planned = int(plan.size());
@@ -226,6 +233,9 @@ PathOutcome path_run(std::uint32_t seed, bool perturbed) {
   o.err_mean_m = e.mean();
   o.err_max_m = e.max();
   o.end_from_start_m = (r.p_end - r.p_start).head<2>().norm();
+  const int timed = r.timing[1] + r.timing[2] + r.timing[3] + r.timing[4];
+  o.on_time = timed > 0 ? double(r.timing[1]) / timed : 0.0;
+  o.impact_err_ms = 1e3 * r.impact_error_mean_abs_s;
   o.end_yaw_deg = std::remainder(r.yaw_end - r.yaw_start, 2.0 * pi) * 180.0 / pi;
   return o;
 }
@@ -241,7 +251,7 @@ struct DribbleOutcome {
 /// against the right foot's inner edge, ahead of the left foot (seeded ±1 cm).
 /// The behaviour holds the ball's distance ahead with vx (a P controller on
 /// what it sees) and walks left at the dribbling speed.
-DribbleOutcome dribble_run(std::uint32_t seed) {
+DribbleOutcome dribble_run(std::uint32_t seed, WalkResult* out = nullptr) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-0.01, 0.01);
   const fumanoid::WalkAdaptor<double> robot;
@@ -263,6 +273,7 @@ DribbleOutcome dribble_run(std::uint32_t seed) {
   WalkSetup setup;
   setup.ball = ball;
   setup.duration_s = 30.0;
+  setup.keep_log = out != nullptr;
   setup.behaviour = [st, dp, x_ball, y_inner, r](WalkControl& w) {
     if (w.state == gait::WalkerState::standing && w.steps == 0) {
       w.start = true;
@@ -278,6 +289,7 @@ DribbleOutcome dribble_run(std::uint32_t seed) {
     if (st->lost) w.end_run = true;
   };
   const WalkResult res = run_walk(setup);
+  if (out) *out = res;
   DribbleOutcome o;
   o.fell = res.fell;
   o.lost = st->lost;
@@ -287,6 +299,75 @@ DribbleOutcome dribble_run(std::uint32_t seed) {
   o.time_s = (res.fell ? res.fall_time_s : res.end_time_s) - std::max(0.0, res.walk_start_s);
   o.speed_m_s = o.time_s > 0.0 ? o.ball_sideways_m / o.time_s : 0.0;
   return o;
+}
+
+// ---- plots ----------------------------------------------------------------------
+
+/// Torso, ball and the soles at each step's event, every 5th log row.
+void write_paths(const std::string& csv, const WalkResult& r) {
+  std::ofstream f(csv);
+  f << "t,torso_x,torso_y,ball_x,ball_y\n";
+  for (std::size_t i = 0; i < r.log.size(); i += 5) {
+    const WalkLogRow& row = r.log[i];
+    f << row.t << "," << row.torso.x() << "," << row.torso.y() << ",";
+    if (row.ball) {
+      f << row.ball->x() << "," << row.ball->y() << "\n";
+    } else {
+      f << "NaN,NaN\n";
+    }
+  }
+}
+
+/// Per step: the sole placed (ground truth) and where the plan put it from
+/// the support sole's real pose (footstep.hpp's convention).
+void write_steps(const std::string& csv, const WalkResult& r) {
+  std::ofstream f(csv);
+  f << "side,source,placed_x,placed_y,placed_yaw,planned_x,planned_y,planned_yaw\n";
+  for (const StepRecord& s : r.step_log) {
+    const double yaw = s.support_world.z() + s.planned.yaw_rad;
+    const double m = s.support_world.z() + 0.5 * s.planned.yaw_rad, c = std::cos(m), sn = std::sin(m);
+    const double dx = s.planned.x_m + s.neutral.x(), dy = s.planned.y_m + s.neutral.y();
+    f << (s.side == Side::left ? 0 : 1) << "," << int(s.source) << "," << s.swing_world.x() << "," << s.swing_world.y() << ","
+      << s.swing_world.z() << "," << s.support_world.x() + c * dx - sn * dy << "," << s.support_world.y() + sn * dx + c * dy
+      << "," << yaw << "\n";
+  }
+}
+
+bool plots(const std::string& dir, const WalkResult& kick, const WalkResult& path, const WalkResult& dribble) {
+  write_paths(dir + "/motions_kick.csv", kick);
+  write_steps(dir + "/motions_kick_steps.csv", kick);
+  write_paths(dir + "/motions_path.csv", path);
+  write_steps(dir + "/motions_path_steps.csv", path);
+  write_paths(dir + "/motions_dribble.csv", dribble);
+  write_steps(dir + "/motions_dribble_steps.csv", dribble);
+  const std::string gp = dir + "/motions.gp";
+  std::ofstream g(gp);
+  g << "set datafile separator ','\nset terminal pngcairo size 1000,480 font ',10' noenhanced\nset key outside right\n"
+       "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n";
+  // A sole as a short heading arrow from its centre.
+  const auto soles = [&](const std::string& file, int xc, int yc, int yawc, const char* colour, const char* title) {
+    return "'" + file + "' using " + std::to_string(xc) + ":" + std::to_string(yc) + ":(0.05*cos($" + std::to_string(yawc) +
+           ")):(0.05*sin($" + std::to_string(yawc) + ")) with vectors head size 0.01,20 lc rgb '" + colour + "' title '" +
+           title + "'";
+  };
+  g << "set xrange [-0.1:1.3]\nset yrange [-0.3:0.3]\n";
+  g << "set output '" << dir << "/motions_kick.png'\nset title 'Kick from walking (seed 100): torso, ball, the soles placed'\n";
+  g << "plot '" << dir << "/motions_kick.csv' using 2:3 with lines lw 2 lc rgb '#8000a0' title 'torso', '' using 4:5 with "
+       "lines lw 2 lc rgb '#e07000' title 'ball', "
+    << soles(dir + "/motions_kick_steps.csv", 3, 4, 5, "#3070b0", "soles placed") << "\n";
+  g << "set output '" << dir << "/motions_path.png'\nset title 'Footstep path around a post and back (nominal): planned vs placed soles'\n";
+  g << "set xrange [-0.1:1.0]\nset yrange [-0.15:0.85]\n";
+  g << "set object 1 circle at 0.5,0.36 size 0.03 fc rgb '#808080' fs solid\n";  // the post, at the U-turn's centre
+  g << "plot '" << dir << "/motions_path.csv' using 2:3 with lines lw 1 lc rgb '#8000a0' title 'torso', "
+    << soles(dir + "/motions_path_steps.csv", 6, 7, 8, "#c07020", "planned") << ", "
+    << soles(dir + "/motions_path_steps.csv", 3, 4, 5, "#3070b0", "placed") << "\n";
+  g << "unset object 1\nset xrange [-0.7:0.5]\nset yrange [-0.1:1.6]\nset xtics 0.2\n";
+  g << "set output '" << dir << "/motions_dribble.png'\nset title 'Ortho-dribbling (seed 900): torso and ball'\n";
+  g << "plot '" << dir << "/motions_dribble.csv' using 2:3 with lines lw 2 lc rgb '#8000a0' title 'torso', '' using 4:5 with "
+       "lines lw 2 lc rgb '#e07000' title 'ball'\n";
+  g.close();
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) return false;
+  return std::system(("gnuplot '" + gp + "'").c_str()) == 0;
 }
 
 void replace_block(const std::string& file, const std::string& text) {
@@ -310,10 +391,16 @@ void replace_block(const std::string& file, const std::string& text) {
 int main(int argc, char** argv) {
   int kicks = 20, positionings = 50;
   bool only_dribble = false;
+  std::string out = "docs/img";
   std::string readme;
+  bool only_path = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       kicks = positionings = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+      out = argv[++i];
+    } else if (std::strcmp(argv[i], "--path") == 0) {
+      only_path = true;
     } else if (std::strcmp(argv[i], "--dribble") == 0) {
       only_dribble = true;
     } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
@@ -327,7 +414,7 @@ int main(int argc, char** argv) {
   char buf[512];
   const std::string cmd = "`build/release/examples/mujoco/motion_experiments --readme README.md`";
 
-  if (only_dribble) kicks = positionings = 0;
+  if (only_dribble || only_path) kicks = positionings = 0;
   // Kicks vs walking into the ball, same seeds.
   int accepted = 0, touched = 0, falls_k = 0, falls_w = 0;
   Stats travel_k, travel_w, fwd_k, fwd_w, dir_k, speed_k, speed_w;
@@ -398,25 +485,27 @@ int main(int argc, char** argv) {
   // The footstep path.
   md << "A footstep path (" << post_path().size()
      << " steps: 0.5 m out, a U-turn around a post, back; a planner keeps three steps queued), nominal and with seeded "
-        "servo-zero and friction perturbations (seeds 1–4):\n\n";
-  md << "| run | events / planned | each step once | placement error, mean / max, mm | yaw error max, ° | end: from start, m / yaw, ° | fall |\n|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i < (only_dribble ? 0 : 5); ++i) {
-    const PathOutcome p = path_run(std::uint32_t(i), i > 0);
-    std::snprintf(buf, sizeof buf, "| %s | %d / %d | %s | %.1f / %.1f | %.1f | %.2f / %.0f | %s |\n",
-                  i == 0 ? "nominal" : ("seed " + std::to_string(i)).c_str(), p.events, p.planned,
-                  p.duplicate_or_missing == 0 ? "yes" : "no", 1e3 * p.err_mean_m, 1e3 * p.err_max_m, p.yaw_err_max_deg,
-                  p.end_from_start_m, p.end_yaw_deg, p.fell ? "yes" : "no");
-    md << buf;
-    std::printf("path %d: %s", i, buf);
-    std::fflush(stdout);
-  }
+        "servo-zero and friction perturbations (seeds 1–4); the walker's LIPM sway against the preview-control sway "
+        "(`gait/preview_sway.hpp`: the ZMP reference along the queued footsteps, the thesis' future work):\n\n";
+  md << "| weight shift | run | events / planned | each step once | placement error, mean / max, mm | yaw error max, ° | end: from start, m / yaw, ° | impacts on time, % / mean \\|error\\|, ms | fall |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const WeightShiftKind shift : {WeightShiftKind::lipm, WeightShiftKind::preview})
+    for (int i = 0; i < (only_dribble ? 0 : 5); ++i) {
+      const PathOutcome p = path_run(std::uint32_t(i), i > 0, nullptr, shift);
+      std::snprintf(buf, sizeof buf, "| %s | %s | %d / %d | %s | %.1f / %.1f | %.1f | %.2f / %.0f | %.0f / %.1f | %s |\n",
+                    to_string(shift), i == 0 ? "nominal" : ("seed " + std::to_string(i)).c_str(), p.events, p.planned,
+                    p.duplicate_or_missing == 0 ? "yes" : "no", 1e3 * p.err_mean_m, 1e3 * p.err_max_m, p.yaw_err_max_deg,
+                    p.end_from_start_m, p.end_yaw_deg, 100.0 * p.on_time, p.impact_err_ms, p.fell ? "yes" : "no");
+      md << buf;
+      std::printf("path %d: %s", i, buf);
+      std::fflush(stdout);
+    }
   // Ortho-dribbling.
   md << "\nOrtho-dribbling (5 runs, seeds 900–904; ball start ±1 cm; walking left at the dribbling limit "
      << gait::DribbleParams<double>{}.max_vy << " m/s, right foot " << gait::DribbleParams<double>{}.stagger_m * 100
      << " cm ahead, left one as far behind, stance 2 × " << gait::DribbleParams<double>{}.narrow_m * 1000
      << " mm narrower; a run ends at 30 s, a fall, or the ball lost):\n\n";
   md << "| seed | ball pushed sideways, m | ball forward, m | robot sideways, m | time, s | ball speed, cm/s | lost | fall |\n|---|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < (only_path ? 0 : 5); ++i) {
     const std::uint32_t seed = 900 + std::uint32_t(i);
     const DribbleOutcome d = dribble_run(seed);
     std::snprintf(buf, sizeof buf, "| %u | %.2f | %.2f | %.2f | %.1f | %.1f | %s | %s |\n", seed, d.ball_sideways_m,
@@ -425,6 +514,15 @@ int main(int argc, char** argv) {
     md << buf;
     std::printf("dribble %s", buf);
     std::fflush(stdout);
+  }
+  if (!only_path) {
+    WalkResult k, p, d;
+    kick_run(100, true, -1.0, &k);
+    path_run(0, false, &p);
+    dribble_run(900, &d);
+    const bool ok = plots(out, k, p, d);
+    md << "\n" << (ok ? "Plots" : "CSV (no gnuplot for the plots)") << " in `" << out
+       << "/`: motions_kick.png (seed 100), motions_path.png (nominal), motions_dribble.png (seed 900).\n";
   }
   md << "\nRegenerate: " << cmd << " (about 3 minutes on one core).\n";
   std::printf("\n%s", md.str().c_str());

@@ -77,6 +77,7 @@
 #include "legkit/gait/lift.hpp"
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/phase_clock.hpp"
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/sagittal.hpp"
 #include "legkit/gait/stance.hpp"
 #include "legkit/gait/stabilizer.hpp"

@@ -3,6 +3,7 @@
 #include "pendulum.hpp"
 #include "robots.hpp"
 
+#include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
@@ -23,7 +24,9 @@ namespace legkit::sim {
 const char* to_string(WalkRobot r) {
   return r == WalkRobot::fumanoid ? "FUmanoid" : r == WalkRobot::op3 ? "OP3" : "Unitree G1";
 }
-const char* to_string(WeightShiftKind k) { return k == WeightShiftKind::lipm ? "LIPM sway" : "sine sway"; }
+const char* to_string(WeightShiftKind k) {
+  return k == WeightShiftKind::lipm ? "LIPM sway" : k == WeightShiftKind::sine ? "sine sway" : "preview control";
+}
 
 gait::WalkerParams<double> walk_params(WalkRobot r) {
   gait::WalkerParams<double> p;  // 4 steps/s (thesis §8), 2 cm lift, slow start of 4 steps
@@ -63,6 +66,9 @@ template <class S> struct LipmOpenLoopPolicies : gait::DefaultPolicies<S> {
 };
 template <class S> struct SineOpenLoopPolicies : SinePolicies<S> {
   using Contact = gait::NoContactSensing<S>;
+};
+template <class S> struct PreviewPolicies : gait::DefaultPolicies<S> {
+  using WeightShift = gait::PreviewSway<S>;
 };
 
 /// Where the robot's four foot sensors sit relative to its sole point (foot frame).
@@ -225,6 +231,9 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
         const Eigen::Vector3d d = f.truth.p_World_sole[a] - f.truth.p_World_sole[b];
         const Vec3<double> n = a == 0 ? Vec3<double>(n_left - n_right) : Vec3<double>(n_right - n_left);
         rec.placed = {ev.side, c * d.x() + sn * d.y() - n.x(), -sn * d.x() + c * d.y() - n.y(), dyaw};
+        rec.swing_world = Eigen::Vector3d(f.truth.p_World_sole[a].x(), f.truth.p_World_sole[a].y(), ya);
+        rec.support_world = Eigen::Vector3d(f.truth.p_World_sole[b].x(), f.truth.p_World_sole[b].y(), yb);
+        rec.neutral = Eigen::Vector2d(n.x(), n.y());
         res.step_log.push_back(rec);
       }
       ++res.steps;
@@ -352,6 +361,8 @@ WalkResult run_robot(Simulation& sim, const Adaptor& robot, const WalkSetup& set
   gait::WalkerParts<P> parts;
   if constexpr (requires { parts.weight_shift.amplitude_m; }) parts.weight_shift.amplitude_m = setup.sine_sway_m;
   if constexpr (requires { parts.weight_shift.gain; }) parts.weight_shift.gain = setup.lipm_gain;
+  if constexpr (requires { parts.weight_shift.ok(); })
+    parts.weight_shift = gait::PreviewSway<S>(robot.com_height(), S(1.0 / setup.frame_rate_hz));
   if constexpr (std::is_same_v<typename P::Contact, gait::SensedContact<S>>) {
     FootContactParams<S> cp;  // calibrated as before a match (thesis §4.2.1): the cells' offsets, the weight
     cp.cell_offset_N = sim.load_cell_offsets_N();
@@ -420,6 +431,7 @@ WalkResult run_walk(const WalkSetup& setup_in) {
     const fumanoid::WalkAdaptor<double> robot(g);
     const double weight = fumanoid::total_mass(g) * gravity_v<double>;
     if (setup.stabilizer) return run_robot<StabilizedPolicies>(sim, robot, setup, weight);  // with the LIPM sway
+    if (setup.weight_shift == WeightShiftKind::preview) return run_robot<PreviewPolicies>(sim, robot, setup, weight);
     return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                        : run_robot<SinePolicies>(sim, robot, setup, weight);
   }
@@ -440,6 +452,7 @@ WalkResult run_walk(const WalkSetup& setup_in) {
   const op3::WalkAdaptor<double> robot;
   const double weight = op3::make_robot<double>().total_mass * gravity_v<double>;
   if (setup.stabilizer) return run_robot<StabilizedPolicies>(sim, robot, setup, weight);
+  if (setup.weight_shift == WeightShiftKind::preview) return run_robot<PreviewPolicies>(sim, robot, setup, weight);
   return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmPolicies>(sim, robot, setup, weight)
                                                      : run_robot<SinePolicies>(sim, robot, setup, weight);
 }

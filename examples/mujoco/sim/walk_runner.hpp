@@ -33,7 +33,7 @@ enum class WalkRobot { fumanoid, op3, g1 };
 const char* to_string(WalkRobot r);
 
 /// The weight-shift policy of the run (gait/weight_shift.hpp).
-enum class WeightShiftKind { lipm, sine };
+enum class WeightShiftKind { lipm, sine, preview };  ///< preview: gait/preview_sway.hpp
 const char* to_string(WeightShiftKind k);
 
 /// Seeded perturbations of a run (the straight-walk test): each servo's zero
@@ -151,6 +151,8 @@ struct StepRecord {
   gait::StepSource source = gait::StepSource::command;
   std::uint32_t footstep_id = 0;
   gait::Footstep<double> planned{}, placed{};
+  Eigen::Vector3d swing_world = Eigen::Vector3d::Zero(), support_world = Eigen::Vector3d::Zero();  ///< soles: x, y, yaw
+  Eigen::Vector2d neutral = Eigen::Vector2d::Zero();  ///< the neutral spacing (swing − support), torso frame
 };
 
 struct WalkResult {
