@@ -4,11 +4,14 @@
 // count and seeds.
 //
 //   motion_experiments [--runs N] [--out DIR] [--dribble | --path] [--readme FILE]
+//   motion_experiments --render DIR [--out DIR]
 //
 // --runs: kicks and positioning steps per experiment (default 20 kicks, 50
 // positioning steps; N sets both); --readme: replace the block between
 // <!-- motion_experiments:begin --> and <!-- motion_experiments:end --> in FILE
-// (only at the full counts: kicks >= 20, positioning steps >= 50).
+// (only at the full counts: kicks >= 20, positioning steps >= 50); --render:
+// records the kick of seed 100 into DIR (PNGs, MP4, animation; the animation
+// copied to --out as motion_kick.webp), instead of the tables.
 #include "sim/walk_runner.hpp"
 
 #include "legkit/robots/fumanoid_walk.hpp"
@@ -18,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -62,7 +66,8 @@ struct KickOutcome {
 
 /// Walk toward a ball at a seeded place; kick (or, baseline, just walk on
 /// and stop at the same times as the kick run did: t_accept).
-KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0, WalkResult* out = nullptr) {
+KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0, WalkResult* out = nullptr,
+                     const RenderOptions* render = nullptr) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(0.30, 0.60), uy(-0.03, 0.03), side(0.0, 1.0);
   const double foot_y = side(rng) < 0.5 ? 0.05 : -0.05;  // in front of the left or the right foot
@@ -84,6 +89,7 @@ KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0, Walk
   setup.ball = ball;
   setup.duration_s = 9.0;
   setup.keep_log = out != nullptr;
+  if (render) setup.render = *render;
   setup.behaviour = [st, kick](WalkControl& w) {
     if (w.state == gait::WalkerState::standing && w.steps == 0) w.start = true;
     w.command = WalkCommand<double>(walk_speed, 0.0, 0.0);
@@ -394,6 +400,7 @@ int main(int argc, char** argv) {
   std::string out = "docs/img";
   std::string readme;
   bool only_path = false;
+  std::string render_dir;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       kicks = positionings = std::max(1, std::atoi(argv[++i]));
@@ -405,10 +412,30 @@ int main(int argc, char** argv) {
       only_dribble = true;
     } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
       readme = argv[++i];
+    } else if (std::strcmp(argv[i], "--render") == 0 && i + 1 < argc) {
+      render_dir = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: %s [--runs N] [--readme FILE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--runs N] [--readme FILE] [--render DIR]\n", argv[0]);
       return 2;
     }
+  }
+  if (!render_dir.empty()) {  // the kick of seed 100 recorded (recorder.hpp), instead of the tables
+    RenderOptions ro;
+    ro.dir = render_dir;
+    ro.name = "motion_kick";
+    ro.caption = "FUmanoid: kick from walking (seed 100)";
+    WalkResult r;
+    const KickOutcome k = kick_run(100, true, -1.0, &r, &ro);
+    std::printf("kick seed 100: accepted %d, ball travel %.2f m, fell %d\n%s", k.accepted, k.travel_m, k.fell,
+                summary(r.render).c_str());
+    if (!r.render.animation.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(out, ec);
+      const std::string to = out + "/motion_kick" + std::filesystem::path(r.render.animation).extension().string();
+      std::filesystem::copy_file(r.render.animation, to, std::filesystem::copy_options::overwrite_existing, ec);
+      std::printf("animation: %s%s\n", to.c_str(), ec ? (" NOT copied: " + ec.message()).c_str() : "");
+    }
+    return r.render.status == RenderStatus::ok ? 0 : 1;
   }
   std::ostringstream md;
   char buf[512];

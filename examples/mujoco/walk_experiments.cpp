@@ -547,8 +547,9 @@ std::vector<Scene> render_scenes() {
     s.finish_x_m = 1.0;
     scenes.push_back({"op3_forward", "ROBOTIS OP3, same walker: 72 mm steps", s});
   }
-  // The G1 hook: once the walker drives the Unitree G1 (a WalkRobot::g1 in
-  // walk_runner), add {"g1_forward", "Unitree G1, same walker", its straight_setup} here.
+  // The G1 on the same walker: in-place steps only (README, porting: it does not walk forward yet).
+  scenes.push_back({"g1_in_place", "Unitree G1, same walker: in-place steps at 1.39 steps/s (no forward walk yet)",
+                    walk_for(sim::WalkRobot::g1, WalkCommand<double>(0.0, 0.0, 0.0), 8.0)});
   return scenes;
 }
 
