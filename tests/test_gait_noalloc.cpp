@@ -2,23 +2,8 @@
 // oscillators, stabiliser slot, both legs' IK) never touches the heap, for
 // the FUmanoid and the OP3, float and double. Two witnesses: a counting
 // global operator new, and Eigen's EIGEN_RUNTIME_NO_MALLOC check (routed to a
-// counter, since eigen_assert is compiled out in release builds).
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_eigen_mallocs{0};
-}  // namespace
-
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x)            \
-  do {                             \
-    if (!(x)) ++g_eigen_mallocs;   \
-  } while (false)
+// counter, since eigen_assert is compiled out in release builds): support/alloc_counter.hpp.
+#include "support/alloc_counter.hpp"
 
 #include "legkit/gait/preview_sway.hpp"
 #include "legkit/gait/walker.hpp"
@@ -38,15 +23,8 @@ std::atomic<long> g_eigen_mallocs{0};
 #include <utility>
 #include <vector>
 
-void* operator new(std::size_t n) {
-  ++g_new_calls;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-
 using namespace legkit;
+using legkit::testing::count_allocations;
 
 namespace {
 /// Every stabiliser of legkit/stabilize/ in the walker's slot.
@@ -90,14 +68,10 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame", S, float, double) {
   gait::Walker<fumanoid::WalkAdaptor<S>> a(fu);
   gait::Walker<op3::WalkAdaptor<S>> b(op);
   Listener la, lb;
-  const long new_before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  const double sink = frames(a, la) + frames(b, lb);
-  Eigen::internal::set_is_malloc_allowed(true);
-  const long new_calls = g_new_calls.load() - new_before;
-  INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
-  CHECK(new_calls == 0);
-  CHECK(g_eigen_mallocs.load() == 0);
+  double sink = 0.0;
+  const auto seen = count_allocations([&] { sink = frames(a, la) + frames(b, lb); });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
   CHECK(std::isfinite(sink));
   CHECK(la.n > 50);  // the frames really walked and delivered events
   CHECK(lb.n > 50);
@@ -145,14 +119,10 @@ TEST_CASE_TEMPLATE("no heap allocation with footsteps, kicks, positioning steps 
   REQUIRE(parts.weight_shift.ok());
   gait::Walker<fumanoid::WalkAdaptor<S>, PreviewPolicies<S>> b(fu, {}, parts);
   Listener la, lb;
-  const long new_before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  const double sink = motion_frames(a, la) + motion_frames(b, lb);
-  Eigen::internal::set_is_malloc_allowed(true);
-  const long new_calls = g_new_calls.load() - new_before;
-  INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
-  CHECK(new_calls == 0);
-  CHECK(g_eigen_mallocs.load() == 0);
+  double sink = 0.0;
+  const auto seen = count_allocations([&] { sink = motion_frames(a, la) + motion_frames(b, lb); });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
   CHECK(std::isfinite(sink));
   CHECK(la.n > 50);
   CHECK(lb.n > 50);
@@ -162,26 +132,10 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame with every stabiliser",
   const fumanoid::WalkAdaptor<S> fu;
   gait::Walker<fumanoid::WalkAdaptor<S>, AllStabilizers<S>> a(fu);
   Listener la;
-  const long new_before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  const double sink = frames(a, la);
-  Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(g_new_calls.load() - new_before == 0);
-  CHECK(g_eigen_mallocs.load() == 0);
+  double sink = 0.0;
+  const auto seen = count_allocations([&] { sink = frames(a, la); });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
   CHECK(std::isfinite(sink));
   CHECK(la.n > 50);
-}
-
-TEST_CASE("the witnesses work: a dynamic Eigen matrix and a std::vector are counted") {
-  const long eigen_before = g_eigen_mallocs.load();
-  const long new_before = g_new_calls.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  Eigen::MatrixXd m(8, 8);
-  Eigen::internal::set_is_malloc_allowed(true);
-  m.setZero();
-  std::vector<int> v(10);
-  CHECK(g_eigen_mallocs.load() > eigen_before);
-  CHECK(g_new_calls.load() > new_before);
-  g_eigen_mallocs = eigen_before;
-  CHECK(v.size() + static_cast<std::size_t>(m.size()) == 74);
 }
