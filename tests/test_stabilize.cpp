@@ -298,7 +298,8 @@ TEST_CASE_TEMPLATE("capture point: the swing foot steps toward the tipping side,
       CHECK(y <= p.max_step_m + Tol<S>::v);
       CHECK(y >= -p.max_step_m - Tol<S>::v);
       const bool outward = (sw == 0 && roll < 0) || (sw == 1 && roll > 0);
-      if (outward) CHECK(std::abs(y) == doctest::Approx(p.max_step_m).epsilon(S(1e-4)));
+      const S expected = std::min(p.max_step_m, p.step_gain * (p.com_height_m * std::abs(roll) - p.dead_band_m));
+      if (outward) CHECK(std::abs(y) == doctest::Approx(expected).epsilon(S(1e-4)));
       else CHECK(std::abs(y) <= p.max_inward_m + Tol<S>::v);
       CHECK(o.leg[1 - sw].p_sole_m.isZero(0));
     }

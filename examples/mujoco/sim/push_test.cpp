@@ -35,7 +35,7 @@ StabilizerSetup thesis_stabilizer() {
   return s;
 }
 StabilizerSetup recommended_stabilizer() {
-  StabilizerSetup s = thesis_stabilizer();
+  StabilizerSetup s = ankle_stabilizer();  // the hip strategy lowered survival in every setting tried
   s.capture = true;
   return s;
 }

@@ -26,7 +26,7 @@ double pendulum_swing_time_s(double angle_rad, const PendulumParams& p = {});
 
 /// The push test's configurations (the stabilisers at their defaults):
 /// the ankle strategy, ankle + hip (the thesis'), and the recommended one,
-/// ankle + hip + capture-point stepping.
+/// ankle + capture-point stepping.
 StabilizerSetup ankle_stabilizer();
 StabilizerSetup thesis_stabilizer();
 StabilizerSetup recommended_stabilizer();

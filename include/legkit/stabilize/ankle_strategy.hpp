@@ -19,11 +19,14 @@ namespace legkit::stabilize {
 /// FUmanoid from the outer edge at touchdown, d / Σp ≈ ±0.95, to the inner
 /// one), so only the deviation from it is a disturbance.
 template <class Scalar_> struct LoadPdParams {
-  /// rad per unit of d / Σp (1: all load on one edge). Assumed, tuned in the
-  /// MuJoCo push test (examples/mujoco/push_experiments); tune on the robot.
+  /// rad per unit of d / Σp (1: all load on one edge). Assumed; 0.5 survived
+  /// fewer pushes in the MuJoCo push test (examples/mujoco/push_experiments); tune on the robot.
   Scalar_ kp = Scalar_(0.3);
-  /// rad·s per unit of d / Σp per second. Assumed, tuned as kp.
-  Scalar_ kd = Scalar_(0.01);
+  /// rad·s per unit of d / Σp per second. Default 0: in the MuJoCo push test
+  /// (20 pushes at 3.5 J, seeds 9000 + k) kd = 0.01 survived 45 % of the
+  /// pushes in place against 85 % with 0 — the cells' derivative is mostly
+  /// the gait's load roll; tune on the robot.
+  Scalar_ kd = Scalar_(0);
   /// |e| below this is the gait's own step-to-step variation, not a push (assumed: 0.15).
   Scalar_ dead_band = Scalar_(0.15);
   /// Time constant of the derivative's low-pass, s (assumed: two 100 Hz frames).

@@ -24,8 +24,11 @@ template <class Scalar_> struct CapturePointParams {
   Scalar_ cop_weight = Scalar_(0);
   /// |ξ| below this is the gait's own sway, m (assumed: 1.5 cm, tuned in the MuJoCo push test).
   Scalar_ dead_band_m = Scalar_(0.015);
-  /// Foot target moved per metre of ξ beyond the dead band (assumed: 1, step onto the capture point).
-  Scalar_ step_gain = Scalar_(1);
+  /// Foot target moved per metre of ξ beyond the dead band. Tuned in the
+  /// MuJoCo push test (3.5 J, 20 pushes per gait, seeds 9000 + k, ankle
+  /// strategy on): 0.4, 0.5, 0.6 survived 38, 32, 36 of 40, 0.75 made the
+  /// undisturbed walk fall (1: stepping onto the estimate itself); tune on the robot.
+  Scalar_ step_gain = Scalar_(0.4);
   /// Largest outward (lateral) and forward/backward move of a swing foot, m
   /// (assumed: 4 cm, about half the FUmanoid's stance width).
   Scalar_ max_step_m = Scalar_(0.04);

@@ -15,8 +15,10 @@ template <class Scalar_> struct HipStrategyParams {
   Scalar_ threshold_rad = Scalar_(0.1);
   /// Hip angle per ankle angle beyond the threshold (thesis §6.5.3: 4 : 1).
   Scalar_ ratio = Scalar_(4);
-  /// Largest hip roll correction, rad (assumed: 0.4 rad, inside the FUmanoid's hip roll range).
-  Scalar_ max_hip_rad = Scalar_(0.4);
+  /// Largest hip roll correction, rad. Assumed 0.15 rad: in the MuJoCo push
+  /// test (3.5 J, 20 pushes per gait, seeds 9000 + k) 0.4 rad survived 15 %
+  /// in place and forward, 0.15 rad 25 % and 35 %; tune on the robot.
+  Scalar_ max_hip_rad = Scalar_(0.15);
   /// Hold the next step while the hip is deflected (thesis §6.5.3: with step
   /// synchronisation the next step waits until the lifted foot is down again).
   bool hold_step = true;
