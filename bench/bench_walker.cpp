@@ -13,13 +13,28 @@
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
+#include "legkit/stabilize/ankle_strategy.hpp"
+#include "legkit/stabilize/arm_swing.hpp"
+#include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/stabilizer_sum.hpp"
+#include "legkit/stabilize/tilt_reduction.hpp"
+#include "legkit/stabilize/v_foot_placement.hpp"
 
 namespace {
 
-template <class Robot> void BM_WalkerFrame(benchmark::State& state) {
+/// Every stabiliser of legkit/stabilize/ in the slot (issue 10: still <= 2 us).
+template <class S> struct AllStabilizers : legkit::gait::DefaultPolicies<S> {
+  using Stabilizer = legkit::stabilize::StabilizerSum<
+      legkit::stabilize::AnkleStrategy<S>, legkit::stabilize::HipStrategy<S>, legkit::stabilize::TiltReduction<S>,
+      legkit::stabilize::ArmSwing<S>, legkit::stabilize::VFootPlacement<S>, legkit::stabilize::CapturePointStepping<S>>;
+};
+
+template <class Robot, class Policies = legkit::gait::DefaultPolicies<typename Robot::Scalar>>
+void BM_WalkerFrame(benchmark::State& state) {
   using S = typename Robot::Scalar;
   const Robot robot;
-  legkit::gait::Walker<Robot> walker(robot);
+  legkit::gait::Walker<Robot, Policies> walker(robot);
   legkit::SensorReadings<S> s;
   s.imu.accel_m_s2 = legkit::Vec3<S>(S(0), S(0), legkit::gravity_v<S>);
   walker.start();
@@ -46,5 +61,9 @@ BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::fumanoid::WalkAdaptor<double>)->Name(
 BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::fumanoid::WalkAdaptor<float>)->Name("Walker/frame/fumanoid/float");
 BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::op3::WalkAdaptor<double>)->Name("Walker/frame/op3/double");
 BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::op3::WalkAdaptor<float>)->Name("Walker/frame/op3/float");
+BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::fumanoid::WalkAdaptor<double>, AllStabilizers<double>)
+    ->Name("Walker/frame/fumanoid_all_stabilizers/double");
+BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::fumanoid::WalkAdaptor<float>, AllStabilizers<float>)
+    ->Name("Walker/frame/fumanoid_all_stabilizers/float");
 
 }  // namespace
