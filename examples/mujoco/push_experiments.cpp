@@ -11,6 +11,9 @@
 // --runs: pushes per cell (default 20); --quick: 4 pushes, energies 2.5 and
 // 3.5 J only; --frontback: also pushes from the front and the back;
 // --frontback-only: only those (README block push_experiments_frontback);
+// --tilt-arms: instead, tilt reduction against a 1.5° hip roll offset and
+// counter arm swing against yaw drift, on vs off, --runs walks each over 6 m
+// (README block push_experiments_tilt_arms);
 // --readme: replace the block between <!-- push_experiments:begin --> and
 // <!-- push_experiments:end --> in FILE with the tables (only at >= 20 runs);
 // --energy, --config (name prefix), --verbose (each push on stderr), --csv
@@ -108,11 +111,76 @@ void replace_block(const std::string& file, const std::string& text, const std::
   std::printf("README block rewritten in %s\n", file.c_str());
 }
 
+/// Tilt reduction (a hip roll servo's zero off by `offset_deg`) and counter
+/// arm swing (yaw drift), each on vs off: the FUmanoid walks the 6 m field
+/// straight at 0.15 m/s, `runs` perturbed runs each (seed 11000 + run).
+void tilt_and_arms(Report& rep, int runs, double offset_deg) {
+  const auto walk = [&](bool tilt, bool arms, bool offset, int r) {
+    sim::WalkSetup s;
+    s.behaviour = sim::constant_walk({0.15, 0.0, 0.0});
+    s.duration_s = 60.0;
+    s.start_x_m = -3.0;
+    s.finish_x_m = 3.0;
+    s.perturb.enabled = true;
+    s.perturb.seed = 11000U + static_cast<std::uint32_t>(r);
+    s.perturb.yaw_deg = 0.0;
+    if (offset) {
+      s.perturb.offset_joints = {1};  // the left HIP_ROLL (sim::fumanoid_joint_names())
+      s.perturb.fixed_offset_rad = offset_deg * 3.14159265358979323846 / 180.0;
+    }
+    sim::StabilizerSetup st;
+    st.tilt = tilt;
+    st.arms = arms;
+    s.stabilizer = st;
+    return sim::run_walk(s);
+  };
+  char b[256];
+  rep.line();
+  std::snprintf(b, sizeof b,
+                "**Tilt reduction**: the left hip roll servo's zero %.1f° off, 6 m straight at 0.15 m/s, %d runs (seeds 11000 + run, "
+                "servo zeros ±1 tick, friction ±10 %%):", offset_deg, runs);
+  rep.line(b);
+  rep.line();
+  rep.line("| tilt reduction | reached 6 m | mean abs. impact error | late impacts per step | mean abs. lateral drift |");
+  rep.line("|---|---|---|---|---|");
+  for (const bool tilt : {false, true}) {
+    int fin = 0;
+    double err = 0, late = 0, drift = 0;
+    for (int r = 0; r < runs; ++r) {
+      const sim::WalkResult w = walk(tilt, false, true, r);
+      fin += w.finished ? 1 : 0;
+      err += w.impact_error_mean_abs_s / runs;
+      late += (w.steps ? double(w.timing[static_cast<std::size_t>(legkit::gait::ImpactTiming::late)]) / w.steps : 0.0) / runs;
+      drift += std::abs(w.lateral_drift_m) / runs;
+    }
+    std::snprintf(b, sizeof b, "| %s | %d/%d | %.1f ms | %.2f | %.2f m |", tilt ? "on" : "off", fin, runs, 1e3 * err, late, drift);
+    rep.line(b);
+  }
+  rep.line();
+  std::snprintf(b, sizeof b, "**Counter arm swing**: 6 m straight at 0.15 m/s, no offset, %d runs (seeds 11000 + run):", runs);
+  rep.line(b);
+  rep.line();
+  rep.line("| arm swing | reached 6 m | mean abs. yaw drift | mean abs. lateral drift |");
+  rep.line("|---|---|---|---|");
+  for (const bool arms : {false, true}) {
+    int fin = 0;
+    double yaw = 0, drift = 0;
+    for (int r = 0; r < runs; ++r) {
+      const sim::WalkResult w = walk(false, arms, false, r);
+      fin += w.finished ? 1 : 0;
+      yaw += std::abs(w.yaw_drift_rad) * 180.0 / 3.14159265358979323846 / runs;
+      drift += std::abs(w.lateral_drift_m) / runs;
+    }
+    std::snprintf(b, sizeof b, "| %s | %d/%d | %.1f° | %.2f m |", arms ? "on" : "off", fin, runs, yaw, drift);
+    rep.line(b);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int runs = 20;
-  bool quick = false, frontback = false, frontback_only = false, verbose = false;
+  bool quick = false, frontback = false, frontback_only = false, verbose = false, tilt_arms = false;
   std::vector<double> only_energies;
   std::string only_config, csv;
   unsigned seed_base = 7000;
@@ -123,6 +191,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--frontback") == 0) frontback = true;
     else if (std::strcmp(argv[i], "--frontback-only") == 0) frontback = frontback_only = true;
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
+    else if (std::strcmp(argv[i], "--tilt-arms") == 0) tilt_arms = true;
     else if (std::strcmp(argv[i], "--seed-base") == 0 && i + 1 < argc) seed_base = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
@@ -140,6 +209,18 @@ int main(int argc, char** argv) {
     }
   }
   if (quick) runs = 4;
+  if (tilt_arms) {
+    Report rep;
+    const auto t0 = std::chrono::steady_clock::now();
+    tilt_and_arms(rep, runs, 1.5);
+    char b[96];
+    std::snprintf(b, sizeof b, "Took %.0f s wall clock on this machine.",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    rep.line();
+    rep.line(b);
+    if (!readme.empty()) replace_block(readme, rep.md.str(), "push_experiments_tilt_arms");
+    return 0;
+  }
   std::vector<double> energies = quick ? std::vector<double>{2.5, 3.5} : std::vector<double>{1.0, 1.5, 2.5, 3.5, 4.5, 5.5};
   if (!only_energies.empty()) energies = only_energies;
   const auto t0 = std::chrono::steady_clock::now();

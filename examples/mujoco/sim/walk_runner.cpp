@@ -273,6 +273,9 @@ void perturb(Simulation& sim, const Perturbations& p, WalkSetup& setup) {
   if (!p.offset_joints.empty())
     for (int j = 0; j < sim.dof(); ++j)
       if (std::find(p.offset_joints.begin(), p.offset_joints.end(), j) == p.offset_joints.end()) offsets(j) = 0.0;
+  if (p.fixed_offset_rad != 0.0)
+    for (const int j : p.offset_joints)
+      if (j >= 0 && j < sim.dof()) offsets(j) = p.fixed_offset_rad;
   sim.set_servo_zero_offsets(offsets);
   sim.scale_friction(1.0 + p.friction_rel * unit(rng));
   setup.start_yaw_rad += p.yaw_deg * unit(rng) * 3.14159265358979323846 / 180.0;

@@ -45,6 +45,7 @@ struct Perturbations {
   double friction_rel = 0.1;
   double yaw_deg = 2.0;
   std::vector<int> offset_joints{};  ///< joints whose servos are off (empty: all)
+  double fixed_offset_rad = 0.0;     ///< if not 0: offset_joints' zeros off by exactly this (a calibration error)
 };
 
 /// The stabilisers of a run (legkit/stabilize/), summed in the walker's slot;
