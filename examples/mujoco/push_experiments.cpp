@@ -11,6 +11,8 @@
 // --runs: pushes per cell (default 20); --quick: 4 pushes, energies 2.5 and
 // 3.5 J only; --frontback: also pushes from the front and the back;
 // --frontback-only: only those (README block push_experiments_frontback);
+// --plot DIR: instead, the plot of one 3.5 J push without and with the
+// recommended stabilisers (DIR/push_3p5J.{csv,gp,png});
 // --tilt-arms: instead, tilt reduction against a 1.5° hip roll offset and
 // counter arm swing against yaw drift, on vs off, --runs walks each over 6 m
 // (README block push_experiments_tilt_arms);
@@ -22,7 +24,10 @@
 // seeds than the table's 7000): for tuning.
 #include "push_test.hpp"
 
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -176,6 +181,60 @@ void tilt_and_arms(Report& rep, int runs, double offset_deg) {
   }
 }
 
+/// Torso roll, the support foot's CoP and the stabilisers' outputs around
+/// one 3.5 J push from the left (in place, push 0 of the table: seed 7000),
+/// without and with the recommended stabilisers: CSV, gnuplot script, PNG in dir.
+int plot(const std::string& dir) {
+  std::mt19937 rng(7000U);
+  const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  const std::string csv = dir + "/push_3p5J.csv", gp = dir + "/push_3p5J.gp", png = dir + "/push_3p5J.png";
+  std::array<sim::WalkResult, 2> res;
+  std::array<sim::PushOutcome, 2> out;
+  for (int c = 0; c < 2; ++c) {
+    const sim::PushTest t(sim::PushGait::in_place, c == 0 ? std::nullopt : std::optional(sim::recommended_stabilizer()));
+    out[c] = t.push(3.5, sim::PushFrom::left, phase, &res[c]);
+  }
+  std::FILE* f = std::fopen(csv.c_str(), "w");
+  if (!f) return 1;
+  std::fprintf(f, "# t_from_impact_s roll_off_deg roll_on_deg cop_off_mm cop_on_mm l_foot_roll_on_deg r_foot_roll_on_deg l_sole_y_on_mm r_sole_y_on_mm\n");
+  const auto roll_deg = [](const sim::WalkLogRow& r) { return std::atan2(r.torso_R(2, 1), r.torso_R(2, 2)) * 180.0 / 3.14159265358979323846; };
+  const auto cop_mm = [](const sim::WalkLogRow& r) {  // the more loaded foot's CoP, y relative to the torso
+    const std::size_t k = r.load_N[0] >= r.load_N[1] ? 0 : 1;
+    return r.cop_world[k] ? 1e3 * (r.cop_world[k]->y() - r.torso.y()) : std::nan("");
+  };
+  const std::size_t n = std::max(res[0].log.size(), res[1].log.size());
+  const double t0 = out[1].impact_s;
+  const double nan = std::nan("");
+  for (std::size_t i = 0; i < n && i < res[1].log.size(); ++i) {  // the run that fell first ends early: NaN
+    const bool have_a = i < res[0].log.size();
+    const sim::WalkLogRow& b = res[1].log[i];
+    const double t = b.t - t0;
+    if (t < -0.5 || t > 2.5) continue;
+    const double ra = have_a ? roll_deg(res[0].log[i]) : nan, ca = have_a ? cop_mm(res[0].log[i]) : nan;
+    std::fprintf(f, "%.3f %.3f %.3f %.2f %.2f %.3f %.3f %.2f %.2f\n", t, ra, roll_deg(b), ca, cop_mm(b),
+                 b.q_target[6] * 180.0 / 3.14159265358979323846, b.q_target[13] * 180.0 / 3.14159265358979323846,
+                 1e3 * (b.sole[0].y() - b.torso.y()), 1e3 * (b.sole[1].y() - b.torso.y()));
+  }
+  std::fclose(f);
+  std::FILE* g = std::fopen(gp.c_str(), "w");
+  if (!g) return 1;
+  std::fprintf(g,
+               "set terminal pngcairo size 900,900 font ',10'\nset output '%s'\nset multiplot layout 3,1 title "
+               "'FUmanoid stepping in place, 3.5 J push from the left at t = 0 (none: %s; ankle + capture point: %s)'\n"
+               "set grid\nset xrange [-0.5:2.5]\nset key outside right\n"
+               "set ylabel 'torso roll (deg)'\nplot '%s' u 1:2 w l t 'none', '' u 1:3 w l t 'stabilised'\n"
+               "set ylabel 'support CoP y - torso y (mm)'\nplot '%s' u 1:4 w l t 'none', '' u 1:5 w l t 'stabilised'\n"
+               "set ylabel 'stabilised run'\nset xlabel 'time from impact (s)'\n"
+               "plot '%s' u 1:6 w l t 'l foot roll target (deg)', '' u 1:7 w l t 'r foot roll target (deg)', "
+               "'' u 1:($8/10) w l t 'l sole y - torso y (cm)', '' u 1:($9/10) w l t 'r sole y - torso y (cm)'\n"
+               "unset multiplot\n",
+               png.c_str(), out[0].survived ? "survived" : "fell", out[1].survived ? "survived" : "fell", csv.c_str(), csv.c_str(),
+               csv.c_str());
+  std::fclose(g);
+  std::printf("wrote %s and %s\n", csv.c_str(), gp.c_str());
+  return std::system(("gnuplot '" + gp + "'").c_str()) == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -192,6 +251,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--frontback-only") == 0) frontback = frontback_only = true;
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
     else if (std::strcmp(argv[i], "--tilt-arms") == 0) tilt_arms = true;
+    else if (std::strcmp(argv[i], "--plot") == 0 && i + 1 < argc) return plot(argv[++i]);
     else if (std::strcmp(argv[i], "--seed-base") == 0 && i + 1 < argc) seed_base = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
