@@ -96,6 +96,37 @@ TEST_CASE_TEMPLATE("ankle strategy rolls the support ankle against the loaded ed
   CHECK(run(a, f.in).leg[0].ankle_roll_rad == doctest::Approx(p.threshold_rad).epsilon(Tol<S>::v));
 }
 
+TEST_CASE_TEMPLATE("ankle output low-pass: moves toward the correction, never past it, decays without load", S, float, double) {
+  AnkleStrategyParams<S> p;
+  p.pd.nominal_rate = S(0);
+  AnkleStrategy<S> raw(p);
+  p.output_tau_s = S(0.05);
+  AnkleStrategy<S> smooth(p);
+  Frame<S> f(Side::left, S(0.8));
+  const S target = run(raw, f.in).leg[0].ankle_roll_rad;
+  REQUIRE(target > S(0));
+  S prev = S(0);
+  for (int k = 0; k < 100; ++k) {
+    const S y = run(smooth, f.in).leg[0].ankle_roll_rad;
+    CHECK(y >= prev);
+    if (k < 20) CHECK(y > prev);
+    CHECK(y <= target + Tol<S>::v);
+    prev = y;
+  }
+  CHECK(prev == doctest::Approx(target).epsilon(S(1e-3)));
+  Frame<S> lifted(Side::left, S(0.8), S(0));  // no support load: the correction decays to 0
+  for (int k = 0; k < 100; ++k) {
+    const S y = run(smooth, lifted.in).leg[0].ankle_roll_rad;
+    CHECK(y <= prev);
+    if (k < 20) CHECK(y < prev);
+    CHECK(y >= S(0));
+    prev = y;
+  }
+  CHECK(smooth.status() == StabilizerStatus::no_support_load);
+  p.output_tau_s = S(-1);
+  CHECK(p.check().error == ConfigError::negative);
+}
+
 TEST_CASE_TEMPLATE("ankle and hip strategies: zero error, NaN cells, dead foot, standing, bad parameters", S, float, double) {
   AnkleStrategy<S> a;
   HipStrategy<S> h;

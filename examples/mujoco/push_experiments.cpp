@@ -57,6 +57,7 @@ void apply_overrides(sim::StabilizerSetup& s) {
     else if (k == "nominal_rate") s.ankle_params.pd.nominal_rate = s.hip_params.pd.nominal_rate = v;
     else if (k == "threshold") s.ankle_params.threshold_rad = s.hip_params.threshold_rad = v;
     else if (k == "ratio") s.hip_params.ratio = v;
+    else if (k == "ankle_tau") s.ankle_params.output_tau_s = v;
     else if (k == "max_hip") s.hip_params.max_hip_rad = v;
     else if (k == "hold") s.hip_params.hold_step = v != 0.0;
     else if (k == "cap_gain") s.capture_params.step_gain = v;

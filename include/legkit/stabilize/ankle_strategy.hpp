@@ -108,13 +108,19 @@ template <class Scalar_> struct AnkleStrategyParams {
   /// Largest ankle roll correction, rad; beyond it the hip strategy takes over
   /// (thesis §6.5.3 names the threshold without a value; assumed 0.1 rad, tune on the robot).
   Scalar_ threshold_rad = Scalar_(0.1);
+  /// Time constant of a low-pass on each ankle's correction, s (0: none, the
+  /// push table's setting). Against the frame-rate chatter of the P loop
+  /// (README, "Stabilisers and the push test"); not yet tuned.
+  Scalar_ output_tau_s = Scalar_(0);
 
   [[nodiscard]] ConfigCheck check() const noexcept {
     ConfigCheck r = load.check();
     if (r.ok()) r = pd.check();
     if (!r.ok()) return r;
     legkit::detail::ConfigChecker c;
-    c.bounded(threshold_rad, 1.0, "threshold_rad").require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad");
+    c.bounded(threshold_rad, 1.0, "threshold_rad").require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad")
+        .bounded(output_tau_s, 10.0, "output_tau_s")
+        .require(output_tau_s >= Scalar_(0), ConfigError::negative, "output_tau_s");
     return c.result();
   }
 };
@@ -139,23 +145,26 @@ template <class Scalar_> class AnkleStrategy {
       status_ = StabilizerStatus::invalid_config;
       return;
     }
+    std::array<Scalar, 2> target{};
     if (!stabilising_state(in.state)) {
       pd_.restart();
       status_ = StabilizerStatus::inactive;
-      return;
+      return smooth(target, in.dt_s, out);
     }
     const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
     if (!load.ok() || !std::isfinite(in.dt_s)) {
       pd_.restart();
       status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
-      return;
+      return smooth(target, in.dt_s, out);
     }
     const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
-    out.leg[side_index(load.side)].ankle_roll_rad += std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
+    target[side_index(load.side)] = std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
     status_ = StabilizerStatus::ok;
+    smooth(target, in.dt_s, out);
   }
   void reset() noexcept {
     pd_.reset();
+    smoothed_ = {};
     status_ = StabilizerStatus::inactive;
   }
   [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
@@ -163,9 +172,25 @@ template <class Scalar_> class AnkleStrategy {
   [[nodiscard]] const Params& params() const noexcept { return params_; }
 
  private:
+  /// Adds the corrections: target itself without the low-pass, else each
+  /// leg's smoothed value moved toward its target (non-finite dt: held).
+  void smooth(const std::array<Scalar, 2>& target, Scalar dt_s, gait::StabilizerOutput<Scalar>& out) noexcept {
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (params_.output_tau_s > Scalar(0)) {
+        if (std::isfinite(dt_s) && dt_s > Scalar(0))
+          smoothed_[k] = legkit::detail::flush_subnormal(
+              smoothed_[k] + (target[k] - smoothed_[k]) * (dt_s / (params_.output_tau_s + dt_s)));
+      } else {
+        smoothed_[k] = target[k];
+      }
+      out.leg[k].ankle_roll_rad += smoothed_[k];
+    }
+  }
+
   Params params_{};
   ConfigCheck config_ = Params{}.check();
   detail::LoadPd<Scalar> pd_{};
+  std::array<Scalar, 2> smoothed_{};
   StabilizerStatus status_ = StabilizerStatus::inactive;
 };
 
