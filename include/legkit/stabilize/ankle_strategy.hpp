@@ -110,7 +110,9 @@ template <class Scalar_> struct AnkleStrategyParams {
   Scalar_ threshold_rad = Scalar_(0.1);
   /// Time constant of a low-pass on each ankle's correction, s (0: none, the
   /// push table's setting). Against the frame-rate chatter of the P loop
-  /// (README, "Stabilisers and the push test"); not yet tuned.
+  /// (README, "Stabilisers and the push test"); 0.03 s measured worse in the
+  /// MuJoCo push test (ankle alone, 3.5 J in place, 10 pushes, seeds 9000 + k:
+  /// 0/10 against 9/20 without), so off until tuned together with kp.
   Scalar_ output_tau_s = Scalar_(0);
 
   [[nodiscard]] ConfigCheck check() const noexcept {
