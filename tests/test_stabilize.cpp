@@ -96,6 +96,37 @@ TEST_CASE_TEMPLATE("ankle strategy rolls the support ankle against the loaded ed
   CHECK(run(a, f.in).leg[0].ankle_roll_rad == doctest::Approx(p.threshold_rad).epsilon(Tol<S>::v));
 }
 
+TEST_CASE_TEMPLATE("ankle output low-pass: moves toward the correction, never past it, decays without load", S, float, double) {
+  AnkleStrategyParams<S> p;
+  p.pd.nominal_rate = S(0);
+  AnkleStrategy<S> raw(p);
+  p.output_tau_s = S(0.05);
+  AnkleStrategy<S> smooth(p);
+  Frame<S> f(Side::left, S(0.8));
+  const S target = run(raw, f.in).leg[0].ankle_roll_rad;
+  REQUIRE(target > S(0));
+  S prev = S(0);
+  for (int k = 0; k < 100; ++k) {
+    const S y = run(smooth, f.in).leg[0].ankle_roll_rad;
+    CHECK(y >= prev);
+    if (k < 20) CHECK(y > prev);
+    CHECK(y <= target + Tol<S>::v);
+    prev = y;
+  }
+  CHECK(prev == doctest::Approx(target).epsilon(S(1e-3)));
+  Frame<S> lifted(Side::left, S(0.8), S(0));  // no support load: the correction decays to 0
+  for (int k = 0; k < 100; ++k) {
+    const S y = run(smooth, lifted.in).leg[0].ankle_roll_rad;
+    CHECK(y <= prev);
+    if (k < 20) CHECK(y < prev);
+    CHECK(y >= S(0));
+    prev = y;
+  }
+  CHECK(smooth.status() == StabilizerStatus::no_support_load);
+  p.output_tau_s = S(-1);
+  CHECK(p.check().error == ConfigError::negative);
+}
+
 TEST_CASE_TEMPLATE("ankle and hip strategies: zero error, NaN cells, dead foot, standing, bad parameters", S, float, double) {
   AnkleStrategy<S> a;
   HipStrategy<S> h;
@@ -298,7 +329,8 @@ TEST_CASE_TEMPLATE("capture point: the swing foot steps toward the tipping side,
       CHECK(y <= p.max_step_m + Tol<S>::v);
       CHECK(y >= -p.max_step_m - Tol<S>::v);
       const bool outward = (sw == 0 && roll < 0) || (sw == 1 && roll > 0);
-      if (outward) CHECK(std::abs(y) == doctest::Approx(p.max_step_m).epsilon(S(1e-4)));
+      const S expected = std::min(p.max_step_m, p.step_gain * (p.com_height_m * std::abs(roll) - p.dead_band_m));
+      if (outward) CHECK(std::abs(y) == doctest::Approx(expected).epsilon(S(1e-4)));
       else CHECK(std::abs(y) <= p.max_inward_m + Tol<S>::v);
       CHECK(o.leg[1 - sw].p_sole_m.isZero(0));
     }

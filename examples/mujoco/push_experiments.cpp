@@ -10,6 +10,12 @@
 //
 // --runs: pushes per cell (default 20); --quick: 4 pushes, energies 2.5 and
 // 3.5 J only; --frontback: also pushes from the front and the back;
+// --frontback-only: only those (README block push_experiments_frontback);
+// --plot DIR: instead, the plot of one 3.5 J push without and with the
+// recommended stabilisers (DIR/push_3p5J.{csv,gp,png});
+// --tilt-arms: instead, tilt reduction against a 1.5° hip roll offset and
+// counter arm swing against yaw drift, on vs off, --runs walks each over 6 m
+// (README block push_experiments_tilt_arms);
 // --readme: replace the block between <!-- push_experiments:begin --> and
 // <!-- push_experiments:end --> in FILE with the tables (only at >= 20 runs);
 // --energy, --config (name prefix), --verbose (each push on stderr), --csv
@@ -18,7 +24,10 @@
 // seeds than the table's 7000): for tuning.
 #include "push_test.hpp"
 
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -48,6 +57,7 @@ void apply_overrides(sim::StabilizerSetup& s) {
     else if (k == "nominal_rate") s.ankle_params.pd.nominal_rate = s.hip_params.pd.nominal_rate = v;
     else if (k == "threshold") s.ankle_params.threshold_rad = s.hip_params.threshold_rad = v;
     else if (k == "ratio") s.hip_params.ratio = v;
+    else if (k == "ankle_tau") s.ankle_params.output_tau_s = v;
     else if (k == "max_hip") s.hip_params.max_hip_rad = v;
     else if (k == "hold") s.hip_params.hold_step = v != 0.0;
     else if (k == "cap_gain") s.capture_params.step_gain = v;
@@ -69,7 +79,7 @@ std::vector<Config> configs() {
   apply_overrides(ankle);
   apply_overrides(thesis);
   apply_overrides(best);
-  return {{"none", std::nullopt}, {"ankle", ankle}, {"ankle + hip (thesis)", thesis}, {"best: ankle + hip + capture point", best}};
+  return {{"none", std::nullopt}, {"ankle", ankle}, {"ankle + hip (thesis)", thesis}, {"best: ankle + capture point", best}};
 }
 
 struct Report {
@@ -87,7 +97,7 @@ std::string pct(int ok, int n) {
   return b;
 }
 
-void replace_block(const std::string& file, const std::string& text) {
+void replace_block(const std::string& file, const std::string& text, const std::string& name) {
   std::ifstream in(file);
   if (!in) {
     std::fprintf(stderr, "push_experiments: cannot read %s\n", file.c_str());
@@ -96,7 +106,7 @@ void replace_block(const std::string& file, const std::string& text) {
   std::stringstream ss;
   ss << in.rdbuf();
   std::string s = ss.str();
-  const std::string b = "<!-- push_experiments:begin -->", e = "<!-- push_experiments:end -->";
+  const std::string b = "<!-- " + name + ":begin -->", e = "<!-- " + name + ":end -->";
   const auto i = s.find(b), j = s.find(e);
   if (i == std::string::npos || j == std::string::npos || j < i) {
     std::fprintf(stderr, "push_experiments: %s has no %s ... %s block\n", file.c_str(), b.c_str(), e.c_str());
@@ -107,11 +117,130 @@ void replace_block(const std::string& file, const std::string& text) {
   std::printf("README block rewritten in %s\n", file.c_str());
 }
 
+/// Tilt reduction (a hip roll servo's zero off by `offset_deg`) and counter
+/// arm swing (yaw drift), each on vs off: the FUmanoid walks the 6 m field
+/// straight at 0.15 m/s, `runs` perturbed runs each (seed 11000 + run).
+void tilt_and_arms(Report& rep, int runs, double offset_deg) {
+  const auto walk = [&](bool tilt, bool arms, bool offset, int r) {
+    sim::WalkSetup s;
+    s.behaviour = sim::constant_walk({0.15, 0.0, 0.0});
+    s.duration_s = 60.0;
+    s.start_x_m = -3.0;
+    s.finish_x_m = 3.0;
+    s.perturb.enabled = true;
+    s.perturb.seed = 11000U + static_cast<std::uint32_t>(r);
+    s.perturb.yaw_deg = 0.0;
+    if (offset) {
+      s.perturb.offset_joints = {1};  // the left HIP_ROLL (sim::fumanoid_joint_names())
+      s.perturb.fixed_offset_rad = offset_deg * 3.14159265358979323846 / 180.0;
+    }
+    sim::StabilizerSetup st;
+    st.tilt = tilt;
+    st.arms = arms;
+    s.stabilizer = st;
+    return sim::run_walk(s);
+  };
+  char b[256];
+  rep.line();
+  std::snprintf(b, sizeof b,
+                "**Tilt reduction**: the left hip roll servo's zero %.1f° off, 6 m straight at 0.15 m/s, %d runs (seeds 11000 + run, "
+                "servo zeros ±1 tick, friction ±10 %%):", offset_deg, runs);
+  rep.line(b);
+  rep.line();
+  rep.line("| tilt reduction | reached 6 m | mean abs. impact error | late impacts per step | mean abs. lateral drift |");
+  rep.line("|---|---|---|---|---|");
+  for (const bool tilt : {false, true}) {
+    int fin = 0;
+    double err = 0, late = 0, drift = 0;
+    for (int r = 0; r < runs; ++r) {
+      const sim::WalkResult w = walk(tilt, false, true, r);
+      fin += w.finished ? 1 : 0;
+      err += w.impact_error_mean_abs_s / runs;
+      late += (w.steps ? double(w.timing[static_cast<std::size_t>(legkit::gait::ImpactTiming::late)]) / w.steps : 0.0) / runs;
+      drift += std::abs(w.lateral_drift_m) / runs;
+    }
+    std::snprintf(b, sizeof b, "| %s | %d/%d | %.1f ms | %.2f | %.2f m |", tilt ? "on" : "off", fin, runs, 1e3 * err, late, drift);
+    rep.line(b);
+  }
+  rep.line();
+  std::snprintf(b, sizeof b, "**Counter arm swing**: 6 m straight at 0.15 m/s, no offset, %d runs (seeds 11000 + run):", runs);
+  rep.line(b);
+  rep.line();
+  rep.line("| arm swing | reached 6 m | mean abs. yaw drift | mean abs. lateral drift |");
+  rep.line("|---|---|---|---|");
+  for (const bool arms : {false, true}) {
+    int fin = 0;
+    double yaw = 0, drift = 0;
+    for (int r = 0; r < runs; ++r) {
+      const sim::WalkResult w = walk(false, arms, false, r);
+      fin += w.finished ? 1 : 0;
+      yaw += std::abs(w.yaw_drift_rad) * 180.0 / 3.14159265358979323846 / runs;
+      drift += std::abs(w.lateral_drift_m) / runs;
+    }
+    std::snprintf(b, sizeof b, "| %s | %d/%d | %.1f° | %.2f m |", arms ? "on" : "off", fin, runs, yaw, drift);
+    rep.line(b);
+  }
+}
+
+/// Torso roll, the support foot's CoP and the stabilisers' outputs around
+/// one 3.5 J push from the left (in place, push 0 of the table: seed 7000),
+/// without and with the recommended stabilisers: CSV, gnuplot script, PNG in dir.
+int plot(const std::string& dir) {
+  std::mt19937 rng(7000U);
+  const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  const std::string csv = dir + "/push_3p5J.csv", gp = dir + "/push_3p5J.gp", png = dir + "/push_3p5J.png";
+  std::array<sim::WalkResult, 2> res;
+  std::array<sim::PushOutcome, 2> out;
+  for (int c = 0; c < 2; ++c) {
+    const sim::PushTest t(sim::PushGait::in_place, c == 0 ? std::nullopt : std::optional(sim::recommended_stabilizer()));
+    out[c] = t.push(3.5, sim::PushFrom::left, phase, &res[c]);
+  }
+  std::FILE* f = std::fopen(csv.c_str(), "w");
+  if (!f) return 1;
+  std::fprintf(f, "# t_from_impact_s roll_off_deg roll_on_deg cop_off_mm cop_on_mm l_foot_roll_on_deg r_foot_roll_on_deg l_sole_y_on_mm r_sole_y_on_mm\n");
+  const auto roll_deg = [](const sim::WalkLogRow& r) { return std::atan2(r.torso_R(2, 1), r.torso_R(2, 2)) * 180.0 / 3.14159265358979323846; };
+  const auto cop_mm = [](const sim::WalkLogRow& r) {  // the more loaded foot's CoP, y relative to the torso
+    const std::size_t k = r.load_N[0] >= r.load_N[1] ? 0 : 1;
+    return r.cop_world[k] ? 1e3 * (r.cop_world[k]->y() - r.torso.y()) : std::nan("");
+  };
+  const std::size_t n = std::max(res[0].log.size(), res[1].log.size());
+  const double t0 = out[1].impact_s;
+  const double nan = std::nan("");
+  for (std::size_t i = 0; i < n && i < res[1].log.size(); ++i) {  // the run that fell first ends early: NaN
+    const bool have_a = i < res[0].log.size();
+    const sim::WalkLogRow& b = res[1].log[i];
+    const double t = b.t - t0;
+    if (t < -0.5 || t > 2.5) continue;
+    const double ra = have_a ? roll_deg(res[0].log[i]) : nan, ca = have_a ? cop_mm(res[0].log[i]) : nan;
+    std::fprintf(f, "%.3f %.3f %.3f %.2f %.2f %.3f %.3f %.2f %.2f\n", t, ra, roll_deg(b), ca, cop_mm(b),
+                 b.q_target[6] * 180.0 / 3.14159265358979323846, b.q_target[13] * 180.0 / 3.14159265358979323846,
+                 1e3 * (b.sole[0].y() - b.torso.y()), 1e3 * (b.sole[1].y() - b.torso.y()));
+  }
+  std::fclose(f);
+  std::FILE* g = std::fopen(gp.c_str(), "w");
+  if (!g) return 1;
+  std::fprintf(g,
+               "set terminal pngcairo size 900,900 font ',10'\nset output '%s'\nset multiplot layout 3,1 title "
+               "'FUmanoid stepping in place, 3.5 J push from the left at t = 0 (none: %s; ankle + capture point: %s)'\n"
+               "set grid\nset xrange [-0.5:2.5]\nset key outside right\n"
+               "set ylabel 'torso roll (deg)'\nplot '%s' u 1:2 w l t 'none', '' u 1:3 w l t 'stabilised'\n"
+               "set ylabel 'support CoP y - torso y (mm)'\nplot '%s' u 1:4 w l t 'none', '' u 1:5 w l t 'stabilised'\n"
+               "set ylabel 'stabilised run'\nset xlabel 'time from impact (s)'\n"
+               "plot '%s' u 1:6 w l t 'l foot roll target (deg)', '' u 1:7 w l t 'r foot roll target (deg)', "
+               "'' u 1:($8/10) w l t 'l sole y - torso y (cm)', '' u 1:($9/10) w l t 'r sole y - torso y (cm)'\n"
+               "unset multiplot\n",
+               png.c_str(), out[0].survived ? "survived" : "fell", out[1].survived ? "survived" : "fell", csv.c_str(), csv.c_str(),
+               csv.c_str());
+  std::fclose(g);
+  std::printf("wrote %s and %s\n", csv.c_str(), gp.c_str());
+  return std::system(("gnuplot '" + gp + "'").c_str()) == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int runs = 20;
-  bool quick = false, frontback = false, verbose = false;
+  bool quick = false, frontback = false, frontback_only = false, verbose = false, tilt_arms = false;
   std::vector<double> only_energies;
   std::string only_config, csv;
   unsigned seed_base = 7000;
@@ -120,7 +249,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) runs = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--quick") == 0) quick = true;
     else if (std::strcmp(argv[i], "--frontback") == 0) frontback = true;
+    else if (std::strcmp(argv[i], "--frontback-only") == 0) frontback = frontback_only = true;
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
+    else if (std::strcmp(argv[i], "--tilt-arms") == 0) tilt_arms = true;
+    else if (std::strcmp(argv[i], "--plot") == 0 && i + 1 < argc) return plot(argv[++i]);
     else if (std::strcmp(argv[i], "--seed-base") == 0 && i + 1 < argc) seed_base = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
@@ -138,18 +270,32 @@ int main(int argc, char** argv) {
     }
   }
   if (quick) runs = 4;
+  if (tilt_arms) {
+    Report rep;
+    const auto t0 = std::chrono::steady_clock::now();
+    tilt_and_arms(rep, runs, 1.5);
+    char b[96];
+    std::snprintf(b, sizeof b, "Took %.0f s wall clock on this machine.",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    rep.line();
+    rep.line(b);
+    if (!readme.empty()) replace_block(readme, rep.md.str(), "push_experiments_tilt_arms");
+    return 0;
+  }
   std::vector<double> energies = quick ? std::vector<double>{2.5, 3.5} : std::vector<double>{1.0, 1.5, 2.5, 3.5, 4.5, 5.5};
   if (!only_energies.empty()) energies = only_energies;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Config> cs = configs();
   if (!only_config.empty()) std::erase_if(cs, [&](const Config& c) { return std::string(c.name).find(only_config) != 0; });
   Report rep;
-  rep.line("Regenerated by `build/release/examples/mujoco/push_experiments" + std::string(frontback ? " --frontback" : "") +
+  rep.line("Regenerated by `build/release/examples/mujoco/push_experiments" +
+           std::string(frontback_only ? " --frontback-only" : (frontback ? " --frontback" : "")) +
            " --readme README.md`; " + std::to_string(runs) +
-           " pushes per cell, alternately from the left and the right, the impact phase uniform over the gait cycle "
+           " pushes per cell, alternately from either side (left/right, front/back), the impact phase uniform over the gait cycle "
            "(push k: seed 7000 + k, the same pushes for every configuration); survival = no fall within 3 s after the impact. "
            "Energies measured at impact in the simulation (mean over the cell's pushes).");
   std::vector<std::pair<sim::PushFrom, sim::PushFrom>> directions{{sim::PushFrom::left, sim::PushFrom::right}};
+  if (frontback_only) directions.clear();
   if (frontback) directions.push_back({sim::PushFrom::front, sim::PushFrom::back});
   for (const auto& dir : directions) {
     for (const sim::PushGait g : {sim::PushGait::in_place, sim::PushGait::forward}) {
@@ -215,7 +361,7 @@ int main(int argc, char** argv) {
   rep.line(b);
   if (!readme.empty()) {
     if (runs >= 20 && !quick && only_energies.empty() && only_config.empty() && g_overrides.empty() && seed_base == 7000)
-      replace_block(readme, rep.md.str());
+      replace_block(readme, rep.md.str(), frontback_only ? "push_experiments_frontback" : "push_experiments");
     else std::fprintf(stderr, "push_experiments: --readme needs >= 20 runs and no --quick; not rewritten\n");
   }
   return 0;
