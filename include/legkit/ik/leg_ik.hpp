@@ -75,10 +75,9 @@ template <class Chain_> constexpr LegIkFamily leg_ik_family() noexcept {
   }
 }
 
-/// Rotation by angle about the unit axis w (Rodrigues).
-template <class S> Mat3<S> axis_rotation(const Vec3<S>& w, const S& angle) noexcept {
-  using std::cos; using std::sin;
-  const S c = cos(angle), s = sin(angle), v = S(1) - c;
+/// Rotation about the unit axis w by the angle of cosine c and sine s (Rodrigues).
+template <class S> Mat3<S> axis_rotation(const Vec3<S>& w, const S& c, const S& s) noexcept {
+  const S v = S(1) - c;
   Mat3<S> R;
   R << c + w.x() * w.x() * v, w.x() * w.y() * v - w.z() * s, w.x() * w.z() * v + w.y() * s,
       w.y() * w.x() * v + w.z() * s, c + w.y() * w.y() * v, w.y() * w.z() * v - w.x() * s,
@@ -86,21 +85,33 @@ template <class S> Mat3<S> axis_rotation(const Vec3<S>& w, const S& angle) noexc
   return R;
 }
 
-/// Paden-Kahan 1: the angle about unit w (through the origin) turning u onto v
+/// An angle with its cosine and sine (one atan2, no further trigonometry).
+template <class S> struct Turn {
+  S angle{}, c{1}, s{};
+};
+
+/// Paden-Kahan 1: the turn about unit w (through the origin) taking u onto v
 /// (their components normal to w).
-template <class S> S pk_rotate_onto(const Vec3<S>& w, const Vec3<S>& u, const Vec3<S>& v) noexcept {
-  using std::atan2;
+template <class S> Turn<S> pk_rotate_onto(const Vec3<S>& w, const Vec3<S>& u, const Vec3<S>& v) noexcept {
+  using std::atan2; using std::sqrt;
   const Vec3<S> un = u - w * w.dot(u), vn = v - w * w.dot(v);
-  return atan2(w.dot(un.cross(vn)), un.dot(vn));
+  const S y = w.dot(un.cross(vn)), x = un.dot(vn), r = sqrt(x * x + y * y);
+  Turn<S> t;
+  t.angle = atan2(y, x);
+  if (r > S(0)) {
+    t.c = x / r;
+    t.s = y / r;
+  }
+  return t;
 }
 
-/// Paden-Kahan 2: angles (t1, t2) with Rot(w1, t1)·Rot(w2, t2)·u = v, axes
+/// Paden-Kahan 2: turns (t1, t2) with Rot(w1, t1)·Rot(w2, t2)·u = v, axes
 /// through the origin and not parallel; both branches (sign ±). Returns false
 /// if |u| ≠ |v| so far that no solution exists; a small miss (rounding, or an
 /// idealised chain) is closed by the nearest intermediate vector.
 template <class S>
 bool pk_two_rotations(const Vec3<S>& w1, const Vec3<S>& w2, const Vec3<S>& u, const Vec3<S>& v, S slack,
-                      std::array<S, 2>& t1, std::array<S, 2>& t2) noexcept {
+                      std::array<Turn<S>, 2>& t1, std::array<Turn<S>, 2>& t2) noexcept {
   using std::sqrt;
   const S a = w1.dot(w2), den = a * a - S(1);
   const Vec3<S> n = w1.cross(w2);
@@ -267,7 +278,56 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     std::array<bool, 8> have{};
     LegIkStatus reach = LegIkStatus::ok;
     const bool exact = fit_.exact;
-    candidates(X_BaseSole, cand, have, reach, !exact, -1);
+    if (exact) {
+      // The closed form is the answer: branches in greedy order, the first one
+      // inside the limits that the chain's FK confirms (rounding: ≤ 2 steps).
+      int outside = 0, first_limit = -1, found = 0;
+      Configuration first{};
+      branches(X_BaseSole, reach, false, -1, true, [&](int, const Configuration& qc) {
+        if (found++ == 0) first = qc;
+        Configuration q = qc;
+        bool inside = true;
+        for (int k = 0; k < 6 && inside; ++k) {
+          inside = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
+          if (!inside && first_limit < 0) first_limit = k;
+        }
+        if (!inside) {
+          ++outside;
+          return false;
+        }
+        if (!check(X_BaseSole, q, res)) {
+          const RefineResult<S> fit = newton_refine(model_, data_, X_BaseSole, q, 2, tolerance, tolerance);
+          res.newton_steps += fit.steps;
+          bool still = fit.converged;
+          for (int k = 0; k < 6 && still; ++k)
+            still = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
+          if (!still || !check(X_BaseSole, q, res)) return false;
+        }
+        res.q = q;
+        res.status = LegIkStatus::ok;
+        res.clamped = false;
+        return true;
+      });
+      if (res.ok()) return res;
+      if (outside > 0) {
+        res.status = LegIkStatus::joint_limit;
+        res.joint = first_limit;
+      } else {
+        res.status = reach == LegIkStatus::ok ? LegIkStatus::too_far : reach;
+      }
+      Configuration nearest = safe_;
+      if (mode == LegIkMode::nearest) {
+        if (found > 0 && res.status == LegIkStatus::joint_limit) {
+          nearest = first;
+        } else {
+          candidates(X_BaseSole, cand, have, reach, true, -1);
+          const int f = first_slot(have);
+          if (f >= 0) nearest = cand[static_cast<std::size_t>(f)];
+        }
+      }
+      return nearest_or_safe(res, mode, nearest);
+    }
+    candidates(X_BaseSole, cand, have, reach, true, -1);
     // The branches nearest to the reference first; on the exact chain only
     // those inside the limits (elsewhere the correction below moves them).
     std::array<int, 8> order{};
@@ -458,8 +518,20 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   /// of refused (nearest mode, non-exact chains). only >= 0: that slot alone.
   void candidates(const Pose<S>& X, std::array<Configuration, 8>& out, std::array<bool, 8>& have, LegIkStatus& reach,
                   bool to_shell, int only) const noexcept {
-    using std::acos;
     have.fill(false);
+    branches(X, reach, to_shell, only, false, [&](int slot, const Configuration& q) {
+      out[static_cast<std::size_t>(slot)] = q;
+      have[static_cast<std::size_t>(slot)] = true;
+      return false;
+    });
+  }
+
+  /// The branches as above, each passed to visit(slot, q) until it returns
+  /// true. greedy: knee, then ankle, then hip branch, each level nearest to the
+  /// reference first (the first visit costs ~10 atan2 instead of ~33).
+  template <class Visit>
+  void branches(const Pose<S>& X, LegIkStatus& reach, bool to_shell, int only, bool greedy, Visit&& visit) const noexcept {
+    using std::acos;
     // g = X·X0⁻¹ = e1·…·e6 (product of exponentials at q = 0).
     const Mat3<S> gR = X.R * X0_.R.transpose();
     const Vec3<S> gp = X.p - gR * X0_.p;
@@ -472,7 +544,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     const S along = w4.dot(u) - w4.dot(v);
     const S dn2 = delta2 - along * along;
     const S nu = un.norm(), nv = vn.norm();
-    const S theta0 = detail::pk_rotate_onto(w4, u, v);
+    const detail::Turn<S> theta0 = detail::pk_rotate_onto(w4, u, v);
     S cphi = (nu * nu + nv * nv - dn2) / (S(2) * nu * nv);
     const S shell_slack = S(64) * std::numeric_limits<S>::epsilon();
     if (!detail::is_finite(cphi)) return;
@@ -489,41 +561,66 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       }
       cphi = S(-1);
     }
-    const S phi = acos(cphi);
-    const S psi[2] = {theta0 + phi, theta0 - phi};
+    using std::sqrt;
+    const S phi = acos(cphi), sphi = sqrt(std::max(S(0), (S(1) - cphi) * (S(1) + cphi)));
     const Vec3<S> gH = gR.transpose() * (hip_ - gp);  // g⁻¹·H
     const S ankle_slack = (to_shell ? S(1) : S(1e3) * std::numeric_limits<S>::epsilon()) * scale_ * scale_;
     const Vec3<S> x3 = w_[2].unitOrthogonal();  // a vector normal to w3 for the last hip angle
-    for (int kb = 0; kb < 2; ++kb) {
+    // Distance of joint k's candidate angle to the reference, an angle outside
+    // the limits counting as far (so the greedy order tries the feasible first).
+    const auto dk = [&](const S& x, int k) {
+      const S w = wrap_into(x, k), d = w - reference_(k);
+      return d * d + (w < model_.q_lower(k) || w > model_.q_upper(k) ? S(100) : S(0));
+    };
+    const auto first_knee = [&] {
+      if (!greedy) return 0;
+      const S d0 = dk(detail::wrap_near(theta0.angle + phi, S(0)), 3);
+      const S d1 = dk(detail::wrap_near(theta0.angle - phi, S(0)), 3);
+      return d1 < d0 ? 1 : 0;
+    }();
+    for (int kn = 0; kn < 2; ++kn) {
+      const int kb = kn == 0 ? first_knee : 1 - first_knee;
       if (only >= 0 && only / 4 != kb) continue;
-      const S q4 = detail::wrap_near(psi[kb], S(0));
-      const Mat3<S> R4 = detail::axis_rotation(w4, q4);
+      // q4 = θ0 ± φ, its cosine and sine by the angle sums.
+      const S sg = kb == 0 ? S(1) : S(-1);
+      const S q4 = detail::wrap_near(theta0.angle + sg * phi, S(0));
+      const Mat3<S> R4 = detail::axis_rotation(w4, theta0.c * cphi - sg * theta0.s * sphi,
+                                               theta0.s * cphi + sg * theta0.c * sphi);
       const Vec3<S> p4H = R4.transpose() * (hip_ - p_[3]) + p_[3];  // e4⁻¹·H
       // Ankle (subproblem 2): Rot5·Rot6·(g⁻¹H − A) = e4⁻¹H − A.
-      std::array<S, 2> t5{}, t6{};
+      std::array<detail::Turn<S>, 2> t5{}, t6{};
       if (!detail::pk_two_rotations(w_[4], w_[5], Vec3<S>(gH - ankle_), Vec3<S>(p4H - ankle_), ankle_slack, t5, t6))
         continue;
-      for (int ab = 0; ab < 2; ++ab) {
+      const int first_ankle =
+          greedy && dk(t5[1].angle, 4) + dk(t6[1].angle, 5) < dk(t5[0].angle, 4) + dk(t6[0].angle, 5)
+              ? 1 : 0;
+      for (int an = 0; an < 2; ++an) {
+        const int ab = an == 0 ? first_ankle : 1 - first_ankle;
         if (only >= 0 && (only / 2) % 2 != ab) continue;
-        const Mat3<S> R5 = detail::axis_rotation(w_[4], t5[static_cast<std::size_t>(ab)]);
-        const Mat3<S> R6 = detail::axis_rotation(w_[5], t6[static_cast<std::size_t>(ab)]);
+        const detail::Turn<S>& a5 = t5[static_cast<std::size_t>(ab)];
+        const detail::Turn<S>& a6 = t6[static_cast<std::size_t>(ab)];
+        const Mat3<S> R5 = detail::axis_rotation(w_[4], a5.c, a5.s);
+        const Mat3<S> R6 = detail::axis_rotation(w_[5], a6.c, a6.s);
         // Hip: Rot1·Rot2·Rot3 = gR·Rot6ᵀ·Rot5ᵀ·Rot4ᵀ.
         const Mat3<S> RM = gR * R6.transpose() * R5.transpose() * R4.transpose();
-        std::array<S, 2> t1{}, t2{};
+        std::array<detail::Turn<S>, 2> t1{}, t2{};
         if (!detail::pk_two_rotations(w_[0], w_[1], w_[2], Vec3<S>(RM * w_[2]), S(1e-6), t1, t2)) continue;
-        for (int hb = 0; hb < 2; ++hb) {
+        const int first_hip =
+            greedy && dk(t1[1].angle, 0) + dk(t2[1].angle, 1) < dk(t1[0].angle, 0) + dk(t2[0].angle, 1)
+                ? 1 : 0;
+        for (int hn = 0; hn < 2; ++hn) {
+          const int hb = hn == 0 ? first_hip : 1 - first_hip;
           const int slot = kb * 4 + ab * 2 + hb;
           if (only >= 0 && only != slot) continue;
-          const Mat3<S> R12 = detail::axis_rotation(w_[0], t1[static_cast<std::size_t>(hb)]) *
-                              detail::axis_rotation(w_[1], t2[static_cast<std::size_t>(hb)]);
-          const S t3 = detail::pk_rotate_onto(w_[2], x3, Vec3<S>(R12.transpose() * RM * x3));
+          const detail::Turn<S>& a1 = t1[static_cast<std::size_t>(hb)];
+          const detail::Turn<S>& a2 = t2[static_cast<std::size_t>(hb)];
+          const Mat3<S> R12 = detail::axis_rotation(w_[0], a1.c, a1.s) * detail::axis_rotation(w_[1], a2.c, a2.s);
+          const S t3 = detail::pk_rotate_onto(w_[2], x3, Vec3<S>(R12.transpose() * RM * x3)).angle;
           Configuration q;
-          q << t1[static_cast<std::size_t>(hb)], t2[static_cast<std::size_t>(hb)], t3, q4,
-              t5[static_cast<std::size_t>(ab)], t6[static_cast<std::size_t>(ab)];
+          q << a1.angle, a2.angle, t3, q4, a5.angle, a6.angle;
           for (int k = 0; k < 6; ++k) q(k) = wrap_into(q(k), k);
           if (!detail::all_finite(q)) continue;
-          out[static_cast<std::size_t>(slot)] = q;
-          have[static_cast<std::size_t>(slot)] = true;
+          if (visit(slot, q)) return;
         }
       }
     }
