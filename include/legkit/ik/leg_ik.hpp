@@ -327,18 +327,43 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       }
       return nearest_or_safe(res, mode, nearest);
     }
-    candidates(X_BaseSole, cand, have, reach, true, -1);
-    // The branches nearest to the reference first; on the exact chain only
-    // those inside the limits (elsewhere the correction below moves them).
+    // Not exact: the branches in greedy order, each re-solved for a corrected
+    // target, then Newton steps on the exact chain; the first inside the limits
+    // that the chain's FK confirms is the answer. Visited branches are kept as
+    // the LM fallback's seeds.
+    have.fill(false);
+    int first_limit = -1;
+    const int outside = 0;
+    bool done = false;
+    branches(X_BaseSole, reach, true, -1, true, [&](int slot, const Configuration& qc) {
+      cand[static_cast<std::size_t>(slot)] = qc;
+      have[static_cast<std::size_t>(slot)] = true;
+      Configuration q = qc;
+      if (!correct_target(X_BaseSole, slot, q, res.newton_steps)) return false;
+      const RefineResult<S> fit = newton_refine(model_, data_, X_BaseSole, q, max_newton_steps, tolerance, tolerance);
+      res.newton_steps += fit.steps;
+      if (!fit.converged) return false;
+      bool inside = true;
+      for (int k = 0; k < 6 && inside; ++k) {
+        q(k) = wrap_into(q(k), k);
+        inside = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
+        if (!inside && first_limit < 0) first_limit = k;
+      }
+      // The check that makes ok mean ok: the chain's FK of the q returned.
+      if (!inside || !check(X_BaseSole, q, res)) return false;
+      res.q = q;
+      res.status = LegIkStatus::ok;
+      res.clamped = false;
+      done = true;
+      return true;
+    });
+    if (done) return res;
+    // The LM fallback's seeds: the branches nearest to the reference first.
     std::array<int, 8> order{};
     std::array<S, 8> dist{};
-    int m = 0, outside = 0;
+    int m = 0;
     for (int c = 0; c < 8; ++c) {
       if (!have[static_cast<std::size_t>(c)]) continue;
-      if (exact && !model_.within_limits(cand[static_cast<std::size_t>(c)], detail::limit_slack<S>())) {
-        ++outside;
-        continue;
-      }
       const S d = (cand[static_cast<std::size_t>(c)] - reference_).squaredNorm();
       int at = m++;
       while (at > 0 && dist[static_cast<std::size_t>(at - 1)] > d) {
@@ -349,36 +374,11 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       order[static_cast<std::size_t>(at)] = c;
       dist[static_cast<std::size_t>(at)] = d;
     }
-    int first_limit = -1;
-    for (int o = 0; o < m; ++o) {
-      const int slot = order[static_cast<std::size_t>(o)];
-      Configuration q = cand[static_cast<std::size_t>(slot)];
-      if (!exact && !correct_target(X_BaseSole, slot, q, res.newton_steps)) continue;
-      if (!exact || !check(X_BaseSole, q, res)) {  // exact: the closed form usually needs no step
-        const RefineResult<S> fit =
-            newton_refine(model_, data_, X_BaseSole, q, exact ? 2 : max_newton_steps, tolerance, tolerance);
-        res.newton_steps += fit.steps;
-        if (!fit.converged) continue;
-      }
-      bool inside = true;
-      for (int k = 0; k < 6 && inside; ++k) {
-        q(k) = wrap_into(q(k), k);
-        inside = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
-        if (!inside && first_limit < 0) first_limit = k;
-      }
-      if (!inside) continue;
-      // The check that makes ok mean ok: the chain's FK of the q returned.
-      if (!check(X_BaseSole, q, res)) continue;
-      res.q = q;
-      res.status = LegIkStatus::ok;
-      res.clamped = false;
-      return res;
-    }
     // Non-exact chains near the reach boundary (a straight knee) or a limit:
     // the ideal chain's reach differs from the real one's, so the last resort
     // is the exact chain's LM (solve_ik, limits by projection) from the
     // branches nearest to the reference.
-    for (int o = 0; !exact && o < m && o < lm_branches; ++o) {
+    for (int o = 0; o < m && o < lm_branches; ++o) {
       PoseTask<S> task;
       task.X_target = X_BaseSole;
       const IkResult<S, 6> lm =
@@ -391,7 +391,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
         return res;
       }
     }
-    if (!exact && lm_restarts > 0) {  // spread seeds (solve_ik's restarts) as the very last resort
+    if (lm_restarts > 0) {  // spread seeds (solve_ik's restarts) as the very last resort
       PoseTask<S> task;
       task.X_target = X_BaseSole;
       IkOptions<S> o = lm_options_;
