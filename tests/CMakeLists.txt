@@ -77,6 +77,14 @@ endif()
 add_test(NAME umbrella_header_complete
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)
 
+# A leg outside every LegIk family does not compile, and the message names solve_ik.
+add_test(NAME leg_ik_refuses_unsupported_chain
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+                 "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/leg_ik_unsupported_chain.cpp
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(leg_ik_refuses_unsupported_chain PROPERTIES PASS_REGULAR_EXPRESSION "Use solve_ik")
+
 # Packaging: the headers-only install, find_package(legkit), add_subdirectory
 # and FetchContent all work for a user and leak none of legkit's test targets;
 # with the simulation, the user also gets MuJoCo through legkit_find_mujoco().

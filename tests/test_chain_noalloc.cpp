@@ -25,6 +25,7 @@ std::atomic<long> g_eigen_mallocs{0};
 #include "legkit/chain/biped.hpp"
 #include "legkit/chain/humanoid.hpp"
 #include "legkit/chain/numeric_ik.hpp"
+#include "legkit/ik/leg_ik.hpp"
 #include "legkit/robots/op3.hpp"
 #include "legkit/robots/unitree_g1.hpp"
 
@@ -73,6 +74,49 @@ TEST_CASE_TEMPLATE("No heap allocation in FK, Jacobians, CoM, CoM Jacobian, nume
     com_jacobian(robot, bdata, Jl, Jr);
     sink += Jl.sum() + Jr.sum();
   }
+  Eigen::internal::set_is_malloc_allowed(true);
+  const long new_calls = g_new_calls.load() - new_before;
+  INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());
+  CHECK(new_calls == 0);
+  CHECK(g_eigen_mallocs.load() == 0);
+  CHECK(std::isfinite(static_cast<double>(sink)));
+}
+
+TEST_CASE_TEMPLATE("No heap allocation in the generated LegIk (exact, Newton, LM fallback, FUmanoid, refusals)", S, float,
+                   double) {
+  using Leg = Chain<Revolute<Axis::Y>, Revolute<Axis::X, -1>, Revolute<Axis::Z>, Revolute<Axis::Y>, Revolute<Axis::Y>,
+                    Revolute<Axis::X>, Fixed>;
+  std::mt19937 rng(21);
+  const auto g = random_leg<Leg>(rng, true);
+  LegIk<Leg, S> offset_ik(g);
+  LegIk<SixDofLeg, S> exact_ik(six_dof_leg_geometry());
+  LegIk<unitree_g1::LegChain, S> g1_ik(unitree_g1::leg_geometry<double>(Side::left));
+  LegIk<fumanoid::LegChain, S> fu_ik(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  const Model<Leg, S> m_off(g);
+  const Model<SixDofLeg, S> m_exact(six_dof_leg_geometry());
+  const Model<unitree_g1::LegChain, S> m_g1(unitree_g1::leg_geometry<double>(Side::left));
+  Data<Leg, S> d_off;
+  Data<SixDofLeg, S> d_exact;
+  Data<unitree_g1::LegChain, S> d_g1;
+  std::array<Pose<S>, 16> t_off, t_exact, t_g1;
+  for (std::size_t i = 0; i < 16; ++i) {
+    t_off[i] = forward_kinematics(m_off, d_off, random_configuration(m_off, rng));
+    t_exact[i] = forward_kinematics(m_exact, d_exact, random_configuration(m_exact, rng));
+    t_g1[i] = forward_kinematics(m_g1, d_g1, random_configuration(m_g1, rng));
+  }
+  Pose<S> far;
+  far.p = Vec3<S>(S(3), S(0), S(0));  // unreachable: every fallback runs
+  Pose<S> bad = t_off[0];
+  bad.R *= S(2);
+  S sink(0);
+  const long new_before = g_new_calls.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (std::size_t i = 0; i < 16; ++i) {
+    sink += offset_ik.solve(t_off[i]).q.sum() + exact_ik.solve(t_exact[i]).q.sum() + g1_ik.solve(t_g1[i]).q.sum();
+    sink += fu_ik.solve(Vec3<S>(S(0.01), S(0.05), S(-0.3)), S(0.1)).q.sum();
+  }
+  sink += offset_ik.solve(far, LegIkMode::nearest).q.sum() + offset_ik.solve(bad).q.sum();
+  sink += exact_ik.solve(far, LegIkMode::nearest).q.sum();
   Eigen::internal::set_is_malloc_allowed(true);
   const long new_calls = g_new_calls.load() - new_before;
   INFO("operator new calls " << new_calls << ", Eigen heap allocations " << g_eigen_mallocs.load());

@@ -253,7 +253,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     tolerance = detail::leg_ik_tolerance<S>();
     lm_options_.tolerance_position = lm_options_.tolerance_rotation = tolerance;
     lm_options_.restarts = 0;
-    lm_options_.max_iterations = 100;
+    lm_options_.max_iterations = 100;  // assumed: LM from a closed-form seed converges in 10-40 when it can
   }
 
   /// X_BaseSole: the target tip pose in the chain's base frame. Never NaN out;
@@ -437,7 +437,8 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   /// Branches the LM fallback starts from (each at most 40 FK evaluations,
   /// ~8 µs); assumed: all 8 are needed for 99.99 % at 4 cm hip offsets.
   int lm_branches = 8;
-  /// Spread-seed restarts of a last LM from the reference (0: none).
+  /// Spread-seed restarts of a last LM from the reference (0: none); assumed:
+  /// 8 lift the random 4 cm families from 99.9 % to 99.99 % (tests/test_leg_ik.cpp).
   int lm_restarts = 8;
   /// m and rad: the answer's FK error bound (detail::leg_ik_tolerance).
   Scalar_ tolerance{};
