@@ -303,3 +303,25 @@ TEST_CASE("README: the G1 leg IK example") {
   Data<unitree_g1::LegChain, double> d;
   CHECK((forward_kinematics(ik.model(), d, r.q).p - X_PelvisSole.p).norm() <= ik.tolerance);
 }
+
+TEST_CASE("LegIk on the FUmanoid chain: a huge yaw (issue 13 finding 8) is never a wrong ok; crossed limits are refused") {
+  namespace fu = legkit::fumanoid;
+  const auto g = fu::leg_geometry<double>(Side::left);
+  LegIk<fu::LegChain, double> ik(g);
+  Data<fu::LegChain, double> d;
+  for (const double yaw : {1e6, 1e10, 1e17, -3e16}) {
+    const auto r = ik.solve(Vec3<double>(0.01, 0.05, -0.3), yaw);
+    CHECK(ik.model().within_limits(r.q));
+    if (!r.ok()) continue;
+    const Pose<double>& X = forward_kinematics(ik.model(), d, r.q);
+    CHECK(legkit::testing::rot_err(X.R, Mat3<double>(rot_z(yaw))) <= 1e-9);
+    CHECK((X.p - Vec3<double>(0.01, 0.05, -0.3)).norm() <= 1e-9);
+  }
+  auto crossed = g;
+  crossed.joints[1].limits = {0.3, -0.3};  // issue 13 finding 12: roll limits that cannot hold together
+  LegIk<fu::LegChain, double> refused(crossed);
+  CHECK_FALSE(refused.fit().valid);
+  const auto r = refused.solve(Vec3<double>(0.01, 0.05, -0.3), 0.0);
+  CHECK(r.status == LegIkStatus::invalid_input);
+  CHECK(detail::all_finite(r.q));
+}
