@@ -7,6 +7,7 @@
 #include "legkit/chain/biped.hpp"
 #include "legkit/chain/humanoid.hpp"
 #include "legkit/chain/numeric_ik.hpp"
+#include "legkit/ik/leg_ik.hpp"
 #include "legkit/robots/op3.hpp"
 #include "legkit/robots/unitree_g1.hpp"
 
@@ -32,20 +33,60 @@ TEST_CASE_TEMPLATE("No heap allocation in FK, Jacobians, CoM, CoM Jacobian, nume
   S sink(0);
 
   const auto seen = count_allocations([&] {
-    for (const auto& q : qs) {
-      sink += forward_kinematics(model, data, q).p.sum();
-      jacobian(model, data, q, J);
-      sink += J.sum();
-      sink += com_jacobian(model, data, q, Jc).sum();
-      pose.X_target = data.X_BaseTip();
-      com.p_target = data.p_com;
-      const auto r = solve_ik(model, data, q0, options, pose);
-      const auto r2 = solve_ik(model, data, q0, options, pose, com);
-      sink += r.q.sum() + r2.q.sum();
-      sink += center_of_mass(robot, bdata, q, q0).sum();
-      com_jacobian(robot, bdata, Jl, Jr);
-      sink += Jl.sum() + Jr.sum();
+      for (const auto& q : qs) {
+        sink += forward_kinematics(model, data, q).p.sum();
+        jacobian(model, data, q, J);
+        sink += J.sum();
+        sink += com_jacobian(model, data, q, Jc).sum();
+        pose.X_target = data.X_BaseTip();
+        com.p_target = data.p_com;
+        const auto r = solve_ik(model, data, q0, options, pose);
+        const auto r2 = solve_ik(model, data, q0, options, pose, com);
+        sink += r.q.sum() + r2.q.sum();
+        sink += center_of_mass(robot, bdata, q, q0).sum();
+        com_jacobian(robot, bdata, Jl, Jr);
+        sink += Jl.sum() + Jr.sum();
+      }
+  });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
+  CHECK(std::isfinite(static_cast<double>(sink)));
+}
+
+TEST_CASE_TEMPLATE("No heap allocation in the generated LegIk (exact, Newton, LM fallback, FUmanoid, refusals)", S, float,
+                   double) {
+  using Leg = Chain<Revolute<Axis::Y>, Revolute<Axis::X, -1>, Revolute<Axis::Z>, Revolute<Axis::Y>, Revolute<Axis::Y>,
+                    Revolute<Axis::X>, Fixed>;
+  std::mt19937 rng(21);
+  const auto g = random_leg<Leg>(rng, true);
+  LegIk<Leg, S> offset_ik(g);
+  LegIk<SixDofLeg, S> exact_ik(six_dof_leg_geometry());
+  LegIk<unitree_g1::LegChain, S> g1_ik(unitree_g1::leg_geometry<double>(Side::left));
+  LegIk<fumanoid::LegChain, S> fu_ik(fumanoid::leg_geometry<double>(fumanoid::Side::left));
+  const Model<Leg, S> m_off(g);
+  const Model<SixDofLeg, S> m_exact(six_dof_leg_geometry());
+  const Model<unitree_g1::LegChain, S> m_g1(unitree_g1::leg_geometry<double>(Side::left));
+  Data<Leg, S> d_off;
+  Data<SixDofLeg, S> d_exact;
+  Data<unitree_g1::LegChain, S> d_g1;
+  std::array<Pose<S>, 16> t_off, t_exact, t_g1;
+  for (std::size_t i = 0; i < 16; ++i) {
+    t_off[i] = forward_kinematics(m_off, d_off, random_configuration(m_off, rng));
+    t_exact[i] = forward_kinematics(m_exact, d_exact, random_configuration(m_exact, rng));
+    t_g1[i] = forward_kinematics(m_g1, d_g1, random_configuration(m_g1, rng));
+  }
+  Pose<S> far;
+  far.p = Vec3<S>(S(3), S(0), S(0));  // unreachable: every fallback runs
+  Pose<S> bad = t_off[0];
+  bad.R *= S(2);
+  S sink(0);
+  const auto seen = count_allocations([&] {
+    for (std::size_t i = 0; i < 16; ++i) {
+      sink += offset_ik.solve(t_off[i]).q.sum() + exact_ik.solve(t_exact[i]).q.sum() + g1_ik.solve(t_g1[i]).q.sum();
+      sink += fu_ik.solve(Vec3<S>(S(0.01), S(0.05), S(-0.3)), S(0.1)).q.sum();
     }
+    sink += offset_ik.solve(far, LegIkMode::nearest).q.sum() + offset_ik.solve(bad).q.sum();
+    sink += exact_ik.solve(far, LegIkMode::nearest).q.sum();
   });
   INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
   CHECK(seen.none());
@@ -66,16 +107,16 @@ template <class C, class S> Allocations allocations(const Humanoid<C, S>& robot,
       q(k) = S(std::uniform_real_distribution<double>(double(robot.q_lower(k)), double(robot.q_upper(k)))(rng));
   Mat<S, 3, H::dof> J;
   return count_allocations([&] {
-    for (const auto& q : qs) {
-      forward_kinematics(robot, data, q);
-      sink += center_of_mass(robot, data).sum();
-      com_jacobian(robot, data, J);
-      sink += J.sum();
-      sink += com_jacobian(robot, data, q, J).sum();
-      sink += X_TorsoSole(data, Side::left).p.sum() + X_PelvisSole(data, Side::right).p.sum();
-      sink += leg_target_in_pelvis(data, X_TorsoSole(data, Side::right)).p.sum() + p_TorsoCom(data).sum();
-      sink += robot.clamp(q).sum();
-    }
+      for (const auto& q : qs) {
+        forward_kinematics(robot, data, q);
+        sink += center_of_mass(robot, data).sum();
+        com_jacobian(robot, data, J);
+        sink += J.sum();
+        sink += com_jacobian(robot, data, q, J).sum();
+        sink += X_TorsoSole(data, Side::left).p.sum() + X_PelvisSole(data, Side::right).p.sum();
+        sink += leg_target_in_pelvis(data, X_TorsoSole(data, Side::right)).p.sum() + p_TorsoCom(data).sum();
+        sink += robot.clamp(q).sum();
+      }
   });
 }
 
