@@ -15,3 +15,9 @@ if(LEGKIT_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND legkit_bench --benchmark_min_time=0.0001)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
 endif()
+
+# One kinematics operation N times, for instruction counts under valgrind
+# (scripts/bench-report --instructions).
+add_executable(legkit_kinematics_ops tools/kinematics_ops.cpp)
+target_include_directories(legkit_kinematics_ops PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(legkit_kinematics_ops PRIVATE legkit::legkit legkit_warnings)

@@ -12,7 +12,8 @@ namespace legkit::bench {
 
 /// cos and sin of one angle, computed together.
 template <class S> struct CosSin {
-  S c, s;
+  S c{}, s{};
+  CosSin() = default;
   explicit CosSin(S angle) noexcept : c(std::cos(angle)), s(std::sin(angle)) {}
 };
 

@@ -44,57 +44,57 @@ template <class S> class HandwrittenOp3Leg {
 
   bool structure() const noexcept { return structure_ok_; }
 
-  Pose<S> fk(const Q& q) noexcept {
-    frames(q);
-    return tip();
+  Pose<S> fk(const Q& q) const noexcept {
+    const Frames f = frames(q);
+    return tip(f);
   }
 
-  Pose<S> jacobian(const Q& q, Mat<S, 6, 6>& J) noexcept {
-    frames(q);
-    const Vec3<S> r0 = tip_ - hip_;
+  Pose<S> jacobian(const Q& q, Mat<S, 6, 6>& J) const noexcept {
+    const Frames f = frames(q);
+    const Vec3<S> r0 = f.tip - hip_;
     const auto lin = [&J](int k) { return J.template block<3, 1>(0, k); };
     const auto ang = [&J](int k) { return J.template block<3, 1>(3, k); };
     J(0, 0) = r0.y();  // axis −z
     J(1, 0) = -r0.x();
     J(2, 0) = S(0);
     ang(0) = -ez();
-    lin(1) = (tip_ - p1_).cross(x0_);  // axis −x0
-    ang(1) = -x0_;
-    lin(2) = y1_.cross(tip_ - p2_);
-    ang(2) = y1_;
-    lin(3) = y1_.cross(tip_ - p3_);
-    ang(3) = y1_;
-    lin(4) = (tip_ - p4_).cross(y1_);  // axis −y1
-    ang(4) = -y1_;
-    lin(5) = x4_.cross(tip_ - p5_);
-    ang(5) = x4_;
-    return tip();
+    lin(1) = (f.tip - f.p1).cross(f.x0);  // axis −x0
+    ang(1) = -f.x0;
+    lin(2) = f.y1.cross(f.tip - f.p2);
+    ang(2) = f.y1;
+    lin(3) = f.y1.cross(f.tip - f.p3);
+    ang(3) = f.y1;
+    lin(4) = (f.tip - f.p4).cross(f.y1);  // axis −y1
+    ang(4) = -f.y1;
+    lin(5) = f.x4.cross(f.tip - f.p5);
+    ang(5) = f.x4;
+    return tip(f);
   }
 
-  Vec3<S> com(const Q& q) noexcept {
-    frames(q);
-    const Vec3<S> moment = rotate(x0_, y0_, ez(), mc_[0]) + rotate(x0_, y1_, z1_, mc_[1]) +
-                           rotate(x2_, y1_, z2_, mc_[2]) + rotate(x3_, y1_, z3_, mc_[3]) +
-                           rotate(x4_, y1_, z4_, mc_[4]) + rotate(x4_, y5_, z5_, mc_[5]) + mass_[0] * hip_ +
-                           mass_[1] * p1_ + mass_[2] * p2_ + mass_[3] * p3_ + mass_[4] * p4_ + mass_[5] * p5_;
+  Vec3<S> com(const Q& q) const noexcept {
+    const Frames f = frames(q);
+    const Vec3<S> moment = rotate(f.x0, f.y0, ez(), mc_[0]) + rotate(f.x0, f.y1, f.z1, mc_[1]) +
+                           rotate(f.x2, f.y1, f.z2, mc_[2]) + rotate(f.x3, f.y1, f.z3, mc_[3]) +
+                           rotate(f.x4, f.y1, f.z4, mc_[4]) + rotate(f.x4, f.y5, f.z5, mc_[5]) + mass_[0] * hip_ +
+                           mass_[1] * f.p1 + mass_[2] * f.p2 + mass_[3] * f.p3 + mass_[4] * f.p4 + mass_[5] * f.p5;
     return inv_m_ * (moment + base_moment_);
   }
 
-  Vec3<S> com_jacobian(const Q& q, Mat<S, 3, 6>& J) noexcept {
-    frames(q);
-    const Vec3<S> s5 = rotate(x4_, y5_, z5_, mc_[5]) + mass_[5] * p5_;
-    const Vec3<S> s4 = s5 + rotate(x4_, y1_, z4_, mc_[4]) + mass_[4] * p4_;
-    const Vec3<S> s3 = s4 + rotate(x3_, y1_, z3_, mc_[3]) + mass_[3] * p3_;
-    const Vec3<S> s2 = s3 + rotate(x2_, y1_, z2_, mc_[2]) + mass_[2] * p2_;
-    const Vec3<S> s1 = s2 + rotate(x0_, y1_, z1_, mc_[1]) + mass_[1] * p1_;
-    const Vec3<S> s0 = s1 + rotate(x0_, y0_, ez(), mc_[0]) + mass_[0] * hip_;
+  Vec3<S> com_jacobian(const Q& q, Mat<S, 3, 6>& J) const noexcept {
+    const Frames f = frames(q);
+    const Vec3<S> s5 = rotate(f.x4, f.y5, f.z5, mc_[5]) + mass_[5] * f.p5;
+    const Vec3<S> s4 = s5 + rotate(f.x4, f.y1, f.z4, mc_[4]) + mass_[4] * f.p4;
+    const Vec3<S> s3 = s4 + rotate(f.x3, f.y1, f.z3, mc_[3]) + mass_[3] * f.p3;
+    const Vec3<S> s2 = s3 + rotate(f.x2, f.y1, f.z2, mc_[2]) + mass_[2] * f.p2;
+    const Vec3<S> s1 = s2 + rotate(f.x0, f.y1, f.z1, mc_[1]) + mass_[1] * f.p1;
+    const Vec3<S> s0 = s1 + rotate(f.x0, f.y0, ez(), mc_[0]) + mass_[0] * hip_;
     const Vec3<S> r0 = s0 - sub_[0] * hip_;
     J.col(0) << inv_m_ * r0.y(), -inv_m_ * r0.x(), S(0);
-    J.col(1) = inv_m_ * (s1 - sub_[1] * p1_).cross(x0_);
-    J.col(2) = inv_m_ * y1_.cross(s2 - sub_[2] * p2_);
-    J.col(3) = inv_m_ * y1_.cross(s3 - sub_[3] * p3_);
-    J.col(4) = inv_m_ * (s4 - sub_[4] * p4_).cross(y1_);
-    J.col(5) = inv_m_ * x4_.cross(s5 - sub_[5] * p5_);
+    J.col(1) = inv_m_ * (s1 - sub_[1] * f.p1).cross(f.x0);
+    J.col(2) = inv_m_ * f.y1.cross(s2 - sub_[2] * f.p2);
+    J.col(3) = inv_m_ * f.y1.cross(s3 - sub_[3] * f.p3);
+    J.col(4) = inv_m_ * (s4 - sub_[4] * f.p4).cross(f.y1);
+    J.col(5) = inv_m_ * f.x4.cross(s5 - sub_[5] * f.p5);
     return inv_m_ * (s0 + base_moment_);
   }
 
@@ -103,29 +103,34 @@ template <class S> class HandwrittenOp3Leg {
   static Vec3<S> rotate(const Vec3<S>& x, const Vec3<S>& y, const Vec3<S>& z, const Vec3<S>& v) noexcept {
     return v.x() * x + v.y() * y + v.z() * z;
   }
-  Pose<S> tip() const noexcept {
+  struct Frames {
+    Vec3<S> x0, y0, y1, z1, x2, z2, x3, z3, x4, z4, y5, z5, p1, p2, p3, p4, p5, tip;
+  };
+  static Pose<S> tip(const Frames& f) noexcept {
     Pose<S> X;
-    X.R << x4_, y5_, z5_;
-    X.p = tip_;
+    X.R << f.x4, f.y5, f.z5;
+    X.p = f.tip;
     return X;
   }
 
-  void frames(const Q& q) noexcept {
+  Frames frames(const Q& q) const noexcept {
+    Frames f;
     const CosSin<S> t0(-q(0)), t1(-q(1)), a2(q(2)), a3(q(2) + q(3)), a4(q(2) + q(3) - q(4)), t5(q(5));
-    x0_ = Vec3<S>(t0.c, t0.s, S(0));  // Rz(−q0)
-    y0_ = Vec3<S>(-t0.s, t0.c, S(0));
-    turn(y0_, ez(), t1, y1_, z1_);  // ·Rx(−q1); then pitch about the shared y1 by the summed angles
-    turn(z1_, x0_, a2, z2_, x2_);
-    turn(z1_, x0_, a3, z3_, x3_);
-    turn(z1_, x0_, a4, z4_, x4_);
-    turn(y1_, z4_, t5, y5_, z5_);  // ·Rx(q5)
-    p1_ = hip_ + t1_.x() * x0_;
-    p1_.z() += t1_.z();
-    p2_ = p1_ + t2_.x() * x0_ + t2_.y() * y1_;
-    p3_ = p2_ + thigh_ * z2_;
-    p4_ = p3_ + shank_ * z3_;
-    p5_ = p4_ + t5_.x() * x4_ + t5_.y() * y1_;
-    tip_ = p5_ + t6_.x() * x4_ + t6_.z() * z5_;
+    f.x0 = Vec3<S>(t0.c, t0.s, S(0));  // Rz(−q0)
+    f.y0 = Vec3<S>(-t0.s, t0.c, S(0));
+    turn(f.y0, ez(), t1, f.y1, f.z1);  // ·Rx(−q1); then pitch about the shared y1 by the summed angles
+    turn(f.z1, f.x0, a2, f.z2, f.x2);
+    turn(f.z1, f.x0, a3, f.z3, f.x3);
+    turn(f.z1, f.x0, a4, f.z4, f.x4);
+    turn(f.y1, f.z4, t5, f.y5, f.z5);  // ·Rx(q5)
+    f.p1 = hip_ + t1_.x() * f.x0;
+    f.p1.z() += t1_.z();
+    f.p2 = f.p1 + t2_.x() * f.x0 + t2_.y() * f.y1;
+    f.p3 = f.p2 + thigh_ * f.z2;
+    f.p4 = f.p3 + shank_ * f.z3;
+    f.p5 = f.p4 + t5_.x() * f.x4 + t5_.y() * f.y1;
+    f.tip = f.p5 + t6_.x() * f.x4 + t6_.z() * f.z5;
+    return f;
   }
 
   Vec3<S> hip_, t1_, t2_, t5_, t6_, base_moment_;
@@ -133,7 +138,6 @@ template <class S> class HandwrittenOp3Leg {
   std::array<S, 6> mass_{}, sub_{};
   std::array<Vec3<S>, 6> mc_{};
   bool structure_ok_ = false;
-  Vec3<S> x0_, y0_, y1_, z1_, x2_, z2_, x3_, z3_, x4_, z4_, y5_, z5_, p1_, p2_, p3_, p4_, p5_, tip_;
 };
 
 }  // namespace legkit::bench

@@ -76,6 +76,23 @@ TEST_CASE("KDL minimal chain equals the bridge chain and legkit: standard 6-DoF 
   for (unsigned seed = 10; seed < 15; ++seed) check_minimal_chain(synthetic_geometry(seed), seed);
 }
 
+TEST_CASE("FK's placement classes (none, along x, y or z, general) all match KDL") {
+  // The 6-DoF leg with its offsets moved onto every axis class FK distinguishes.
+  auto g = six_dof_leg_geometry();
+  g.joints[1].origin = {0.02, 0.0, 0.0, 0, 0, 0};
+  g.joints[3].origin = {0.0, -0.03, 0.0, 0, 0, 0};
+  g.joints[5].origin = {0.01, 0.0, -0.02, 0, 0, 0.3};
+  const Model<SixDofLeg, double> model(g);
+  using legkit::detail::Translation;
+  CHECK(model.joints[0].p0_kind == Translation::general);
+  CHECK(model.joints[1].p0_kind == Translation::x);
+  CHECK(model.joints[2].p0_kind == Translation::zero);
+  CHECK(model.joints[3].p0_kind == Translation::y);
+  CHECK(model.joints[4].p0_kind == Translation::z);
+  CHECK(model.joints[5].p0_kind == Translation::general);
+  check_minimal_chain(g, 6);
+}
+
 TEST_CASE("KDL minimal chains have the segment counts a URDF parse gives: FUmanoid 10, OP3 7") {
   // FUmanoid: base placement + 5 revolute + 2 parallelograms (2 KDL joints each).
   CHECK(make_kdl_minimal_chain(Model<fumanoid::LegChain, double>(fumanoid::leg_geometry<double>(Side::left)))

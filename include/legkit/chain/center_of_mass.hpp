@@ -13,8 +13,8 @@ namespace legkit {
 /// the chain including its base body, in the base frame. A massless chain
 /// returns the base frame origin.
 template <class Chain_, class Scalar_>
-const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
-                                    Data<Chain_, Scalar_>& data) noexcept {
+LEGKIT_FLATTEN const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
+                                                   Data<Chain_, Scalar_>& data) noexcept {
   Vec3<Scalar_> moment_distal = Vec3<Scalar_>::Zero();  // Σ m·p of the bodies beyond
   detail::static_for_reverse<Chain_::n_joints>([&](auto I) {
     constexpr std::size_t i = decltype(I)::value;
@@ -47,7 +47,7 @@ const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
 /// The 3×N Jacobian of the chain's CoM, from the quantities of the last
 /// center_of_mass() call. A massless chain gives a zero Jacobian.
 template <class Chain_, class Scalar_, class Derived>
-void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar_>& data,
+LEGKIT_FLATTEN void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar_>& data,
                   Eigen::MatrixBase<Derived>& J) noexcept {
   static_assert(Derived::RowsAtCompileTime == 3 && Derived::ColsAtCompileTime == Chain_::dof,
                 "J is 3 x dof");
@@ -74,7 +74,7 @@ void com_jacobian(const Model<Chain_, Scalar_>& model, const Data<Chain_, Scalar
 
 /// Forward kinematics at q, the CoM, and its Jacobian. Returns the CoM.
 template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
-const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
+LEGKIT_FLATTEN const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                                   const Eigen::MatrixBase<DerivedQ>& q,
                                   Eigen::MatrixBase<DerivedJ>& J) noexcept {
   forward_kinematics(model, data, q);
@@ -85,7 +85,7 @@ const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chai
 
 /// Forward kinematics at q and the chain's CoM.
 template <class Chain_, class Scalar_, class DerivedQ>
-const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
+LEGKIT_FLATTEN const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
                                     Data<Chain_, Scalar_>& data,
                                     const Eigen::MatrixBase<DerivedQ>& q) noexcept {
   forward_kinematics(model, data, q);

@@ -9,18 +9,31 @@
 namespace legkit {
 namespace detail {
 
+/// The joint frame's origin: the parent's moved by the placement's offset
+/// (classified at model construction: none, along one axis, general). The
+/// parent's rotation is read column by column, as it was written.
+template <class S>
+void place_origin(const JointModel<S>& j, const Pose<S>& X_parent, Vec3<S>& p) noexcept {
+  const Mat3<S>& R = X_parent.R;
+  switch (j.p0_kind) {
+    case Translation::zero: p = X_parent.p; break;
+    case Translation::x: p = R.col(0) * j.p0(0) + X_parent.p; break;
+    case Translation::y: p = R.col(1) * j.p0(1) + X_parent.p; break;
+    case Translation::z: p = R.col(2) * j.p0(2) + X_parent.p; break;
+    case Translation::general:
+      p.noalias() = R * j.p0;
+      p += X_parent.p;
+      break;
+  }
+}
+
 /// The joint frame: parent body frame moved by the joint's placement (the
 /// common cases, no rotation or no offset, skip their products).
 template <class S>
 void place(const JointModel<S>& j, const Pose<S>& X_parent, Pose<S>& X_joint) noexcept {
-  if (j.p0_is_zero) {
-    X_joint.p = X_parent.p;
-  } else {
-    X_joint.p.noalias() = X_parent.R * j.p0;
-    X_joint.p += X_parent.p;
-  }
+  place_origin(j, X_parent, X_joint.p);
   if (j.R0_is_identity) {
-    X_joint.R = X_parent.R;
+    for (int c = 0; c < 3; ++c) X_joint.R.col(c) = X_parent.R.col(c);
   } else {
     X_joint.R.noalias() = X_parent.R * j.R0;
   }
@@ -47,11 +60,24 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<C
   if constexpr (Joint::kind == JointKind::fixed) {
     place();
   } else if constexpr (Joint::kind == JointKind::revolute) {
-    place();
-    d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
-    d.p_axis[i] = X.p;
     const S c = cos(q), s = S(Joint::sign) * sin(q);
-    detail::post_rotate<Joint::axis>(X.R, c, s);
+    if (!First && j.R0_is_identity) {
+      // The common case in one step: the parent's columns, turned about the
+      // axis (post_rotate's products, without the copy in between).
+      constexpr int a = static_cast<int>(Joint::axis), ci = (a + 1) % 3, cj = (a + 2) % 3;
+      const Mat3<S>& P = X_parent.R;
+      place_origin(j, X_parent, X.p);
+      d.axis[i] = P.col(a) * S(Joint::sign);
+      d.p_axis[i] = X.p;
+      X.R.col(a) = P.col(a);
+      X.R.col(ci) = c * P.col(ci) + s * P.col(cj);
+      X.R.col(cj) = c * P.col(cj) - s * P.col(ci);
+    } else {
+      place();
+      d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
+      d.p_axis[i] = X.p;
+      detail::post_rotate<Joint::axis>(X.R, c, s);
+    }
   } else if constexpr (Joint::kind == JointKind::prismatic) {
     place();
     d.axis[i] = X.R.col(static_cast<int>(Joint::axis)) * S(Joint::sign);
@@ -83,7 +109,7 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, Data<C
 /// Fills data.X_BaseBody (every joint's distal frame), data.axis and
 /// data.p_axis for configuration q. Returns the tip pose X_BaseTip.
 template <class Chain_, class Scalar_, class Derived>
-const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
+LEGKIT_FLATTEN const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
                                         Data<Chain_, Scalar_>& data,
                                         const Eigen::MatrixBase<Derived>& q) noexcept {
   static_assert(Derived::SizeAtCompileTime == Chain_::dof, "q has the chain's DoF count");

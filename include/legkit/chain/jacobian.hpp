@@ -12,7 +12,7 @@ namespace legkit {
 /// angular velocity of the body, both in the base frame. Uses the frames of
 /// the last forward_kinematics() call; columns of joints beyond `body` are 0.
 template <class Chain_, class Scalar_, class Derived>
-void point_jacobian(const Data<Chain_, Scalar_>& data, std::size_t body,
+LEGKIT_FLATTEN void point_jacobian(const Data<Chain_, Scalar_>& data, std::size_t body,
                     const Vec3<Scalar_>& p_point, Eigen::MatrixBase<Derived>& J) noexcept {
   static_assert(Derived::RowsAtCompileTime == 6 && Derived::ColsAtCompileTime == Chain_::dof,
                 "J is 6 x dof");
@@ -48,7 +48,7 @@ void tip_jacobian(const Data<Chain_, Scalar_>& data, Eigen::MatrixBase<Derived>&
 
 /// Forward kinematics at q, then the tip Jacobian. Returns the tip pose.
 template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
-const Pose<Scalar_>& jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
+LEGKIT_FLATTEN const Pose<Scalar_>& jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                               const Eigen::MatrixBase<DerivedQ>& q,
                               Eigen::MatrixBase<DerivedJ>& J) noexcept {
   const Pose<Scalar_>& X = forward_kinematics(model, data, q);

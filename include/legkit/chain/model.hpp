@@ -11,12 +11,18 @@
 namespace legkit {
 namespace detail {
 
+/// Which components of a placement's translation are nonzero, classified
+/// once when the model is built: most placements are offsets along one
+/// axis, and FK then adds one scaled column instead of a 3×3 product.
+enum class Translation : unsigned char { zero, x, y, z, general };
+
 /// One joint's numbers in the form the algorithms use.
 template <class S> struct JointModel {
   Mat3<S> R0 = Mat3<S>::Identity();  ///< placement rotation (or DH: unused)
   Vec3<S> p0 = Vec3<S>::Zero();      ///< placement translation
   bool R0_is_identity = true;        ///< skip a 3×3 product when the placement only translates
   bool p0_is_zero = true;            ///< skip the translation when the joint sits at its parent's origin
+  Translation p0_kind = Translation::zero;  ///< p0's nonzero components (zero iff p0_is_zero)
   Vec3<S> bar = Vec3<S>::Zero();     ///< parallelogram bar vector
   S dh_theta{}, dh_d{}, dh_r{}, dh_cos_alpha{1}, dh_sin_alpha{};
   S mass{};
@@ -34,6 +40,12 @@ template <class S, class G> void set_placement(JointModel<S>& j, const Origin<G>
   j.R0_is_identity = origin_rotation<double>(o) == Mat3<double>::Identity();
   j.p0 = origin_translation<S>(o);
   j.p0_is_zero = o.x == G(0) && o.y == G(0) && o.z == G(0);
+  const bool nx = !(o.x == G(0)), ny = !(o.y == G(0)), nz = !(o.z == G(0));
+  j.p0_kind = j.p0_is_zero        ? Translation::zero
+              : nx && !ny && !nz  ? Translation::x
+              : !nx && ny && !nz  ? Translation::y
+              : !nx && !ny && nz  ? Translation::z
+                                  : Translation::general;
 }
 
 }  // namespace detail

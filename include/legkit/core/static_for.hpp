@@ -6,6 +6,17 @@
 #include <type_traits>
 #include <utility>
 
+/// On an algorithm that runs a compile-time loop over the chain: everything
+/// it calls is inlined into it, so the loop becomes one straight-line body
+/// (at -O2 GCC otherwise keeps a call per joint step and per 3×3 product,
+/// which cost the FUmanoid leg's FK about a third of its time; see
+/// scripts/bench-report). Calls into libm (sincos) stay calls.
+#if defined(__GNUC__) || defined(__clang__)
+#define LEGKIT_FLATTEN __attribute__((flatten))
+#else
+#define LEGKIT_FLATTEN
+#endif
+
 namespace legkit::detail {
 
 template <std::size_t I> using index_c = std::integral_constant<std::size_t, I>;
