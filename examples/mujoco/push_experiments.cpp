@@ -12,7 +12,10 @@
 // 3.5 J only; --frontback: also pushes from the front and the back;
 // --frontback-only: only those (README block push_experiments_frontback);
 // --plot DIR: instead, the plot of one 3.5 J push without and with the
-// recommended stabilisers (DIR/push_3p5J.{csv,gp,png});
+// recommended stabilisers (DIR/push_3p5J.{csv,gp,png}); --render DIR: the
+// same push recorded, stabilisers off and on (DIR/push_none.*, push_stabilised.*,
+// side by side in DIR/push_side_by_side.mp4; the two animations copied to
+// docs/img/push_none.webp, push_stabilised.webp);
 // --tilt-arms: instead, tilt reduction against a 1.5° hip roll offset and
 // counter arm swing against yaw drift, on vs off, --runs walks each over 6 m
 // (README block push_experiments_tilt_arms);
@@ -28,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -185,6 +189,38 @@ void tilt_and_arms(Report& rep, int runs, double offset_deg) {
 /// Torso roll, the support foot's CoP and the stabilisers' outputs around
 /// one 3.5 J push from the left (in place, push 0 of the table: seed 7000),
 /// without and with the recommended stabilisers: CSV, gnuplot script, PNG in dir.
+int render(const std::string& dir) {
+  std::mt19937 rng(7000U);  // the plot's push: seed 7000, from the left, 3.5 J, in place
+  const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  std::array<sim::WalkResult, 2> res;
+  const char* names[2] = {"push_none", "push_stabilised"};
+  const char* captions[2] = {"3.5 J push, no stabiliser", "3.5 J push, ankle + capture point"};
+  for (int c = 0; c < 2; ++c) {
+    const sim::PushTest t(sim::PushGait::in_place, c == 0 ? std::nullopt : std::optional(sim::recommended_stabilizer()));
+    sim::RenderOptions ro;
+    ro.dir = dir;
+    ro.name = names[c];
+    ro.caption = captions[c];
+    const sim::PushOutcome o = t.push(3.5, sim::PushFrom::left, phase, &res[static_cast<std::size_t>(c)], {}, &ro);
+    std::printf("%s: %.2f J, %s\n%s", names[c], o.energy_J, o.survived ? "survived" : "fell",
+                sim::summary(res[static_cast<std::size_t>(c)].render).c_str());
+    if (res[static_cast<std::size_t>(c)].render.status != sim::RenderStatus::ok) return 1;
+    const std::string& anim = res[static_cast<std::size_t>(c)].render.animation;
+    if (!anim.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories("docs/img", ec);
+      const std::string to = std::string("docs/img/") + names[c] + std::filesystem::path(anim).extension().string();
+      std::filesystem::copy_file(anim, to, std::filesystem::copy_options::overwrite_existing, ec);
+      std::printf("  animation: %s%s\n", to.c_str(), ec ? (" NOT copied: " + ec.message()).c_str() : "");
+    }
+  }
+  std::string message;
+  const std::string mp4 = dir + "/push_side_by_side.mp4";
+  const bool ok = sim::encode_side_by_side(res[0].render, res[1].render, mp4, 25.0, message);
+  std::printf("side by side: %s%s\n", ok ? mp4.c_str() : "not written", message.empty() ? "" : (" (" + message + ")").c_str());
+  return 0;
+}
+
 int plot(const std::string& dir) {
   std::mt19937 rng(7000U);
   const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
@@ -253,6 +289,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[i], "--verbose") == 0) verbose = true;
     else if (std::strcmp(argv[i], "--tilt-arms") == 0) tilt_arms = true;
     else if (std::strcmp(argv[i], "--plot") == 0 && i + 1 < argc) return plot(argv[++i]);
+    else if (std::strcmp(argv[i], "--render") == 0 && i + 1 < argc) return render(argv[++i]);
     else if (std::strcmp(argv[i], "--seed-base") == 0 && i + 1 < argc) seed_base = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv = argv[++i];
     else if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {

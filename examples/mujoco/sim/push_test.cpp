@@ -72,7 +72,7 @@ PushTest::PushTest(PushGait gait, std::optional<StabilizerSetup> stabilizer)
 }
 
 PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkResult* detail,
-                           const std::string& csv_path) const {
+                           const std::string& csv_path, const RenderOptions* render) const {
   PushOutcome o;
   const double cycle_s = 2.0 / walk_params(WalkRobot::fumanoid).steps_per_s;
   const double t_hit = window_start_s + phase * cycle_s;
@@ -108,6 +108,7 @@ PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkRes
   s.push = push;
   s.csv_path = csv_path;
   s.keep_log = detail != nullptr;
+  if (render) s.render = *render;
   WalkResult r = run_walk(s);
   o.hit = r.push_hit;
   o.energy_J = r.push_energy_J;

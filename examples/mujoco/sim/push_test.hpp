@@ -52,8 +52,9 @@ class PushTest {
   PushTest(PushGait gait, std::optional<StabilizerSetup> stabilizer);
   /// A push at phase ∈ [0, 1) of the gait cycle after window_start_s.
   /// csv_path: the harness' per-frame CSV of this run (empty: none).
+  /// render: record the run (recorder.hpp; the result in detail->render).
   [[nodiscard]] PushOutcome push(double energy_J, PushFrom from, double phase, WalkResult* detail = nullptr,
-                                 const std::string& csv_path = {}) const;
+                                 const std::string& csv_path = {}, const RenderOptions* render = nullptr) const;
   /// The undisturbed walk survived as long as a push run lasts.
   [[nodiscard]] bool baseline_walks() const { return baseline_ok_; }
 
