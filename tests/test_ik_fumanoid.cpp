@@ -357,3 +357,56 @@ TEST_CASE("README example: FUmanoid") {
   CHECK(servos.last(HIP_YAW) == doctest::Approx(0.1));
   CHECK(servos.last(FOOT_ROLL) == doctest::Approx(-servos.last(HIP_ROLL)));
 }
+
+// Issue 13, findings 8 and 12, on fumanoid::LegIk itself.
+TEST_CASE_TEMPLATE("FUmanoid IK: a huge yaw is refused, never ok with a wrong sole yaw", S, float, double) {
+  const LegIk<S> ik(Side::left);
+  const Vec3<S> p(S(0.01), S(0.0), S(-0.25));
+  LegIkOptions<S> o;
+  const auto normal = ik.solve(p, S(0.3), o);
+  REQUIRE(normal.ok());
+  for (const double yaw : {1e6, -1e6, 1e17, -1e17, 0.3 + 2.0 * 3.14159265358979323846 * 40.0}) {
+    for (const LegIkMode mode : {LegIkMode::exact, LegIkMode::nearest}) {
+      o.mode = mode;
+      const auto r = ik.solve(p, S(yaw), o);
+      INFO("yaw " << yaw);
+      CHECK(r.status == LegIkStatus::invalid_input);
+      CHECK(r.clamped == (mode == LegIkMode::nearest));
+      CHECK(r.q.allFinite());
+      for (int k = 0; k < LEG_DOF; ++k) CHECK((r.q(k) >= ik.lower()(k) && r.q(k) <= ik.upper()(k)));
+    }
+  }
+  // 10 turns more is still a yaw: wrapped exactly enough, and the answer is the same leg.
+  o.mode = LegIkMode::exact;
+  const auto turned = ik.solve(p, S(0.3 + 2.0 * 3.14159265358979323846 * 10.0), o);
+  REQUIRE(turned.ok());
+  CHECK((turned.q - normal.q).cwiseAbs().maxCoeff() < S(sizeof(S) == 4 ? 1e-4 : 1e-12));
+}
+
+TEST_CASE_TEMPLATE("FUmanoid IK: roll or pitch limits that cannot hold together are refused at construction", S, float,
+                   double) {
+  LegLimits<S> roll;  // HIP_ROLL and FOOT_ROLL both positive only: FOOT_ROLL = −HIP_ROLL has no solution
+  roll.hip_roll = {S(0.1), S(0.6)};
+  roll.foot_roll = {S(0.1), S(0.6)};
+  LegLimits<S> pitch;
+  pitch.hip_pitch = {S(0.2), S(1.2)};
+  pitch.foot_pitch = {S(0.3), S(1.0)};
+  LegLimits<S> crossed;
+  crossed.knee_top = {S(0.5), S(-0.5)};
+  LegLimits<S> nan_limit;
+  nan_limit.hip_yaw.upper = std::numeric_limits<S>::quiet_NaN();
+  CHECK(LegIk<S>(Side::left).check().ok());
+  CHECK(LegIk<S>(Side::left, {}, roll).check().error == ConfigError::unordered);
+  CHECK(std::string(LegIk<S>(Side::left, {}, roll).check().field) == "hip_roll / foot_roll");
+  CHECK(LegIk<S>(Side::left, {}, pitch).check().error == ConfigError::unordered);
+  CHECK(LegIk<S>(Side::left, {}, crossed).check().error == ConfigError::unordered);
+  CHECK(LegIk<S>(Side::left, {}, nan_limit).check().error == ConfigError::not_finite);
+  for (const auto& l : {roll, pitch}) {
+    const LegIk<S> ik(Side::left, {}, l);
+    LegIkOptions<S> o;
+    o.mode = LegIkMode::nearest;
+    const auto r = ik.solve(Vec3<S>(S(0.0), S(0.05), S(-0.25)), S(0), o);
+    CHECK(r.status == LegIkStatus::invalid_input);
+    for (int k = 0; k < LEG_DOF; ++k) CHECK((r.q(k) >= ik.lower()(k) && r.q(k) <= ik.upper()(k)));
+  }
+}

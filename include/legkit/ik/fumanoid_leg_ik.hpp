@@ -3,6 +3,7 @@
 // seven angles with the sole level, and an exact nearest-reachable-point mode.
 #pragma once
 
+#include "legkit/core/policy_status.hpp"
 #include "legkit/ik/leg_ik_result.hpp"
 #include "legkit/robots/fumanoid.hpp"
 
@@ -41,14 +42,27 @@ template <class Scalar_> class LegIk {
     }
     p_TorsoHip_ = Vec3<Scalar_>(Scalar_(0), g.joints[0].origin.y, -d.hip_yaw_to_roll);
     safe_ = Configuration::Zero().cwiseMax(lower_).cwiseMin(upper_);
+    check_ = check_limits();
   }
+
+  /// The limits checked once (issue 13, finding 12): each ordered and not NaN,
+  /// and the coupled pairs able to hold together — the sole stays level, so
+  /// FOOT_ROLL = −HIP_ROLL and FOOT_PITCH = −HIP_PITCH need a common angle.
+  /// A solver that fails it answers every call with invalid_input and the
+  /// safe pose. Cost: O(1).
+  [[nodiscard]] ConfigCheck check() const noexcept { return check_; }
+
+  /// Beyond ±64π a yaw has lost its meaning in float (its ulp passes 1e-5 rad)
+  /// and wrapping it is no longer exact: refused as invalid_input (finding 8).
+  static constexpr double max_abs_yaw_rad = 64.0 * 3.14159265358979323846;
 
   /// p_HipSole: the sole relative to the hip, torso axes (m); yaw: foot yaw (rad).
   Result solve(const Vec3<Scalar_>& p_HipSole, const Scalar_& yaw,
                const LegIkOptions<Scalar_>& o = {}) const noexcept {
     Result r;
     r.q = safe_;
-    if (!legkit::detail::all_finite(p_HipSole) || !legkit::detail::is_finite(yaw) || !legkit::detail::is_finite(o.hip_pitch)) {
+    if (!check_.ok() || !legkit::detail::all_finite(p_HipSole) || !legkit::detail::is_finite(yaw) ||
+        !legkit::detail::is_finite(o.hip_pitch) || !(std::abs(double(yaw)) <= max_abs_yaw_rad)) {
       r.clamped = o.mode == LegIkMode::nearest;
       return r;  // invalid_input, q the safe pose
     }
@@ -203,6 +217,20 @@ template <class Scalar_> class LegIk {
     nearest_knee(sagittal(u.x(), down, q(HIP_PITCH)), o.knee_forward, q(KNEE_TOP), q(KNEE_BOTTOM));
   }
 
+  ConfigCheck check_limits() const noexcept {
+    legkit::detail::ConfigChecker c;
+    for (int k = 0; k < LEG_DOF; ++k)
+      c.require(!std::isnan(double(lower_(k))) && !std::isnan(double(upper_(k))), ConfigError::not_finite, "limits")
+          .require(lower_(k) <= upper_(k), ConfigError::unordered, "limits");
+    using std::max; using std::min;
+    c.require(max(lower_(HIP_ROLL), -upper_(FOOT_ROLL)) <= min(upper_(HIP_ROLL), -lower_(FOOT_ROLL)),
+              ConfigError::unordered, "hip_roll / foot_roll");
+    c.require(max(lower_(HIP_PITCH), -upper_(FOOT_PITCH)) <= min(upper_(HIP_PITCH), -lower_(FOOT_PITCH)),
+              ConfigError::unordered, "hip_pitch / foot_pitch");
+    return c.result();
+  }
+
+  ConfigCheck check_{};
   LegDimensions<Scalar_> d_;
   Configuration lower_ = Configuration::Zero(), upper_ = Configuration::Zero(), safe_ = Configuration::Zero();
   Vec3<Scalar_> p_TorsoHip_ = Vec3<Scalar_>::Zero();
