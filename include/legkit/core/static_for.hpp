@@ -11,7 +11,17 @@
 /// (at -O2 GCC otherwise keeps a call per joint step and per 3×3 product,
 /// which cost the FUmanoid leg's FK about a third of its time; see
 /// scripts/bench-report). Calls into libm (sincos) stay calls.
-#if defined(__GNUC__) || defined(__clang__)
+/// Off under the sanitizers: flattening their instrumented code makes g++
+/// spend tens of minutes on one test file (the ASan build of CI), and the
+/// attribute changes no result, only inlining.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define LEGKIT_SANITIZED_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define LEGKIT_SANITIZED_BUILD 1
+#endif
+#endif
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(LEGKIT_SANITIZED_BUILD)
 #define LEGKIT_FLATTEN __attribute__((flatten))
 #else
 #define LEGKIT_FLATTEN
