@@ -69,7 +69,7 @@ if(LEGKIT_ROBUSTNESS_CHECKS)
     add_test(NAME robustness_${check} COMMAND ${CMAKE_COMMAND} --workflow --preset ${check}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(robustness_${check} PROPERTIES LABELS robustness RESOURCE_LOCK legkit_nested_build
-                         TIMEOUT 2400)
+                         TIMEOUT 3600)  # the ASan build of every unit test takes ~30 min on 2 cores
   endforeach()
 endif()
 
