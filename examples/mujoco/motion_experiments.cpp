@@ -12,6 +12,7 @@
 // (only at the full counts: kicks >= 20, positioning steps >= 50); --render:
 // records the kick of seed 100 into DIR (PNGs, MP4, animation; the animation
 // copied to --out as motion_kick.webp), instead of the tables.
+#include "sim/report.hpp"
 #include "sim/walk_runner.hpp"
 
 #include "legkit/robots/fumanoid_walk.hpp"
@@ -376,22 +377,6 @@ bool plots(const std::string& dir, const WalkResult& kick, const WalkResult& pat
   return std::system(("gnuplot '" + gp + "'").c_str()) == 0;
 }
 
-void replace_block(const std::string& file, const std::string& text) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string doc = ss.str();
-  const std::string open = "<!-- motion_experiments:begin -->", close = "<!-- motion_experiments:end -->";
-  const std::size_t a = doc.find(open), b = doc.find(close);
-  if (!in || a == std::string::npos || b == std::string::npos || b < a) {
-    std::fprintf(stderr, "motion_experiments: no %s ... %s block in %s\n", open.c_str(), close.c_str(), file.c_str());
-    return;
-  }
-  doc.replace(a + open.size(), b - a - open.size(), "\n" + text);
-  std::ofstream(file) << doc;
-  std::printf("README block rewritten in %s\n", file.c_str());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -555,7 +540,7 @@ int main(int argc, char** argv) {
   std::printf("\n%s", md.str().c_str());
   if (!readme.empty()) {
     if (kicks >= 20 && positionings >= 50)
-      replace_block(readme, md.str());
+      replace_block(readme, md.str(), "motion_experiments");
     else
       std::fprintf(stderr, "motion_experiments: --readme needs the full counts (20 kicks, 50 positioning steps)\n");
   }

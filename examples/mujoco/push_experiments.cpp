@@ -26,6 +26,7 @@
 // see apply_overrides), --seed-base S (push k: seed S + k; tune on other
 // seeds than the table's 7000): for tuning.
 #include "push_test.hpp"
+#include "report.hpp"
 
 #include <array>
 #include <chrono>
@@ -41,6 +42,8 @@
 #include <vector>
 
 namespace sim = legkit::sim;
+using sim::Report;
+using sim::replace_block;
 
 namespace {
 
@@ -86,39 +89,10 @@ std::vector<Config> configs() {
   return {{"none", std::nullopt}, {"ankle", ankle}, {"ankle + hip (thesis)", thesis}, {"best: ankle + capture point", best}};
 }
 
-struct Report {
-  std::ostringstream md;
-  void line(const std::string& s = "") {
-    std::printf("%s\n", s.c_str());
-    std::fflush(stdout);
-    md << s << "\n";
-  }
-};
-
 std::string pct(int ok, int n) {
   char b[64];
   std::snprintf(b, sizeof b, "%d %% (%d/%d)", n ? (100 * ok + n / 2) / n : 0, ok, n);
   return b;
-}
-
-void replace_block(const std::string& file, const std::string& text, const std::string& name) {
-  std::ifstream in(file);
-  if (!in) {
-    std::fprintf(stderr, "push_experiments: cannot read %s\n", file.c_str());
-    return;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  const std::string b = "<!-- " + name + ":begin -->", e = "<!-- " + name + ":end -->";
-  const auto i = s.find(b), j = s.find(e);
-  if (i == std::string::npos || j == std::string::npos || j < i) {
-    std::fprintf(stderr, "push_experiments: %s has no %s ... %s block\n", file.c_str(), b.c_str(), e.c_str());
-    return;
-  }
-  s = s.substr(0, i + b.size()) + "\n" + text + s.substr(j);
-  std::ofstream(file) << s;
-  std::printf("README block rewritten in %s\n", file.c_str());
 }
 
 /// Tilt reduction (a hip roll servo's zero off by `offset_deg`) and counter

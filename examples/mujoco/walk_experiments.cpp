@@ -17,6 +17,7 @@
 // --render: instead of the tables, records the scenes of render_scenes()
 // (sim/recorder.hpp): PNG frames, MP4 and WebP per scene into DIR, the
 // README's animation and strip of stills into --out.
+#include "report.hpp"
 #include "walk_runner.hpp"
 
 #include <algorithm>
@@ -32,6 +33,8 @@
 #include <vector>
 
 namespace sim = legkit::sim;
+using sim::Report;
+using sim::replace_block;
 namespace gait = legkit::gait;
 using legkit::WalkCommand;
 
@@ -54,16 +57,6 @@ std::string fmt(const char* f, double v) {
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-
-/// Output collected for stdout and the README block.
-struct Report {
-  std::ostringstream md;
-  void line(const std::string& s = "") {
-    std::printf("%s\n", s.c_str());
-    std::fflush(stdout);
-    md << s << "\n";
-  }
-};
 
 struct Stats {
   std::vector<double> v;
@@ -623,26 +616,6 @@ int render(Report& rep, const Options& o) {
   return failures == 0 ? 0 : 1;
 }
 
-void replace_block(const std::string& file, const std::string& text) {
-  std::ifstream in(file);
-  if (!in) {
-    std::fprintf(stderr, "walk_experiments: cannot read %s\n", file.c_str());
-    return;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
-  const std::string b = "<!-- walk_experiments:begin -->", e = "<!-- walk_experiments:end -->";
-  const auto i = s.find(b), j = s.find(e);
-  if (i == std::string::npos || j == std::string::npos || j < i) {
-    std::fprintf(stderr, "walk_experiments: %s has no %s ... %s block\n", file.c_str(), b.c_str(), e.c_str());
-    return;
-  }
-  s = s.substr(0, i + b.size()) + "\n" + text + s.substr(j);
-  std::ofstream(file) << s;
-  std::printf("README block rewritten in %s\n", file.c_str());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -736,7 +709,7 @@ int main(int argc, char** argv) {
   }
   if (!o.readme.empty()) {
     if (o.only.empty() && o.runs >= 10) {
-      replace_block(o.readme, rep.md.str());
+      replace_block(o.readme, rep.md.str(), "walk_experiments");
     } else {
       std::fprintf(stderr, "walk_experiments: --readme needs every experiment at >= 10 runs; not rewritten\n");
     }

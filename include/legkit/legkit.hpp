@@ -27,8 +27,12 @@
 // ik
 #include "legkit/ik/fumanoid_leg_ik.hpp"
 #include "legkit/ik/leg_ik.hpp"
+#include "legkit/ik/leg_ik_family.hpp"
+#include "legkit/ik/leg_ik_fumanoid.hpp"
 #include "legkit/ik/leg_ik_result.hpp"
+#include "legkit/ik/leg_ik_six_dof.hpp"
 #include "legkit/ik/newton_refine.hpp"
+#include "legkit/ik/paden_kahan.hpp"
 #include "legkit/ik/six_dof_leg_ik.hpp"
 
 // control
@@ -66,6 +70,7 @@
 #include "legkit/zmp/zmp_reference.hpp"
 
 // gait
+#include "legkit/gait/adaptor_state.hpp"
 #include "legkit/gait/attitude.hpp"
 #include "legkit/gait/contact_sensing.hpp"
 #include "legkit/gait/dribble.hpp"

@@ -96,7 +96,11 @@ template <class Scalar_> class SixDofLegIk {
     const S big = (p_target.cwiseAbs().maxCoeff() > hip.cwiseAbs().maxCoeff() ? p_target.cwiseAbs().maxCoeff()
                                                                                  : hip.cwiseAbs().maxCoeff());
     if (!legkit::detail::all_finite(d) || big > far) {
-      const Vec3<S> ds = p_target / big - hip / big;  // no overflow: both terms are at most 1
+      // No overflow: both terms are at most 1. Divided one scalar at a time on
+      // purpose: Eigen's NEON packet division (ARMv7) goes through a reciprocal,
+      // and 1/big is subnormal, which NEON flushes to zero (found under qemu).
+      Vec3<S> ds;
+      for (int k = 0; k < 3; ++k) ds(k) = p_target(k) / big - hip(k) / big;
       const S n = ds.norm();
       if (!(n > S(0)) || !legkit::detail::is_finite(n)) return res;  // invalid_input: no direction
       if (!legkit::detail::all_finite(d) || d.norm() > far) p_target = hip + ds * (far / n);

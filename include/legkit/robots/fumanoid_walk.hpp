@@ -4,6 +4,8 @@
 #pragma once
 
 #include "legkit/chain/biped.hpp"
+#include "legkit/gait/adaptor_state.hpp"
+#include "legkit/gait/stance.hpp"
 #include "legkit/gait/walker_robot.hpp"
 #include "legkit/ik/fumanoid_leg_ik.hpp"
 #include "legkit/robots/fumanoid.hpp"
@@ -20,11 +22,15 @@ enum BodyJoint : int {
 static_assert(BODY_DOF == BodyChains::dof);  // the humanoid model's whole-robot order (fumanoid.hpp)
 
 /// The adaptor. Holds the two leg solvers; cheap to copy.
-template <class Scalar_> class WalkAdaptor {
+template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, BODY_DOF> {
+  using State = gait::AdaptorState<Scalar_, BODY_DOF>;
+  using State::index, State::sole_, State::leg_length_, State::com_height_, State::stance_, State::lower_,
+      State::upper_;
+
  public:
   using Scalar = Scalar_;
   static constexpr int dof = BODY_DOF;
-  using Joints = Vec<Scalar_, dof>;
+  using Joints = typename State::Joints;
 
   /// ik: HIP_PITCH held at ik.hip_pitch (the sole stays level), nearest mode always.
   explicit WalkAdaptor(const RobotGeometry<Scalar_>& g = {}, const LegIkOptions<Scalar_>& ik = {})
@@ -53,9 +59,8 @@ template <class Scalar_> class WalkAdaptor {
     leg_length_ = h - g.dimensions.hip_yaw_to_roll;
     const Biped<LegChain, Scalar_> robot = make_robot<Scalar_>(g);
     BipedData<LegChain, Scalar_> data;
-    Scalar_ x = Scalar_(0);
     Vec3<Scalar_> com = Vec3<Scalar_>::Zero();
-    for (int it = 0; it < 8; ++it) {
+    gait::centre_soles_under_com<Scalar_>([&](Scalar_ x) {  // the soles' midpoint under the CoM
       for (const Side s : {Side::left, Side::right}) {
         sole_[index(s)] = Vec3<Scalar_>(x, (s == Side::left ? Scalar_(1) : Scalar_(-1)) * g.dimensions.hip_offset_y, -h);
         Joints q = Joints::Zero();
@@ -64,17 +69,10 @@ template <class Scalar_> class WalkAdaptor {
       }
       com = center_of_mass(robot, data, stance_.template segment<LEG_DOF>(LEFT_LEG),
                            stance_.template segment<LEG_DOF>(RIGHT_LEG));
-      x = com.x();
-    }
+      return com.x() - x;
+    });
     com_height_ = com.z() + h;
   }
-
-  [[nodiscard]] Vec3<Scalar_> neutral_sole(Side s) const noexcept { return sole_[index(s)]; }
-  [[nodiscard]] Scalar_ leg_length() const noexcept { return leg_length_; }
-  [[nodiscard]] Scalar_ com_height() const noexcept { return com_height_; }
-  [[nodiscard]] const Joints& stance() const noexcept { return stance_; }
-  [[nodiscard]] const Joints& lower() const noexcept { return lower_; }
-  [[nodiscard]] const Joints& upper() const noexcept { return upper_; }
 
   gait::LegSolve solve_leg(Side s, const gait::FootTarget<Scalar_>& t, Joints& q) const noexcept {
     const auto r = ik_[index(s)].solve_torso(t.p_TorsoSole, t.yaw_rad, options_);
@@ -98,13 +96,9 @@ template <class Scalar_> class WalkAdaptor {
   [[nodiscard]] const LegIk<Scalar_>& leg_ik(Side s) const noexcept { return ik_[index(s)]; }
 
  private:
-  static constexpr std::size_t index(Side s) noexcept { return s == Side::left ? 0 : 1; }
 
   LegIk<Scalar_> ik_[2];
   LegIkOptions<Scalar_> options_;
-  Vec3<Scalar_> sole_[2] = {Vec3<Scalar_>::Zero(), Vec3<Scalar_>::Zero()};
-  Scalar_ leg_length_ = Scalar_(0), com_height_ = Scalar_(0);
-  Joints stance_ = Joints::Zero(), lower_ = Joints::Zero(), upper_ = Joints::Zero();
 };
 
 static_assert(gait::WalkerRobot<WalkAdaptor<double>>);

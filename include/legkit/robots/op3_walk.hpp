@@ -4,6 +4,8 @@
 #pragma once
 
 #include "legkit/core/rotation.hpp"
+#include "legkit/gait/adaptor_state.hpp"
+#include "legkit/gait/stance.hpp"
 #include "legkit/gait/walker_robot.hpp"
 #include "legkit/robots/op3.hpp"
 
@@ -25,11 +27,15 @@ template <class Scalar_> struct StanceParams {
   Scalar_ upper_body_limit_rad = pi_v<Scalar_>;
 };
 
-template <class Scalar_> class WalkAdaptor {
+template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, BODY_DOF> {
+  using State = gait::AdaptorState<Scalar_, BODY_DOF>;
+  using State::index, State::sole_, State::leg_length_, State::com_height_, State::stance_, State::lower_,
+      State::upper_;
+
  public:
   using Scalar = Scalar_;
   static constexpr int dof = BODY_DOF;
-  using Joints = Vec<Scalar_, dof>;
+  using Joints = typename State::Joints;
 
   explicit WalkAdaptor(const LegLimits<Scalar_>& l = {}, const LegDimensions<Scalar_>& d = {},
                        const StanceParams<Scalar_>& sp = {})
@@ -49,32 +55,21 @@ template <class Scalar_> class WalkAdaptor {
     leg_length_ = h - d.hip_yaw_to_roll;
     const Biped<LegChain, Scalar_> robot = make_robot<Scalar_>(l);
     BipedData<LegChain, Scalar_> data;
-    Scalar_ x = Scalar_(0);
     Vec3<Scalar_> com = Vec3<Scalar_>::Zero();
-    for (int it = 0; it < 8; ++it) {  // the soles' midpoint under the CoM
+    gait::centre_soles_under_com<Scalar_>([&](Scalar_ x) {  // the soles' midpoint under the CoM
       for (const Side s : {Side::left, Side::right}) {
         sole_[index(s)] = Vec3<Scalar_>(x, (s == Side::left ? Scalar_(1) : Scalar_(-1)) * d.hip_offset_y, -h);
         solve_leg(s, {sole_[index(s)], Scalar_(0)}, stance_);
       }
       com = center_of_mass(robot, data, stance_.template segment<LEG_DOF>(LEFT_LEG),
                            stance_.template segment<LEG_DOF>(RIGHT_LEG));
-      x = com.x();
-    }
+      return com.x() - x;
+    });
     com_height_ = com.z() + h;
   }
 
-  [[nodiscard]] Vec3<Scalar_> neutral_sole(Side s) const noexcept { return sole_[index(s)]; }
-  [[nodiscard]] Scalar_ leg_length() const noexcept { return leg_length_; }
-  [[nodiscard]] Scalar_ com_height() const noexcept { return com_height_; }
-  [[nodiscard]] const Joints& stance() const noexcept { return stance_; }
-  [[nodiscard]] const Joints& lower() const noexcept { return lower_; }
-  [[nodiscard]] const Joints& upper() const noexcept { return upper_; }
-
   gait::LegSolve solve_leg(Side s, const gait::FootTarget<Scalar_>& t, Joints& q) noexcept {
-    Pose<Scalar_> X;
-    X.p = t.p_TorsoSole;
-    X.R = rot_z(t.yaw_rad);
-    const auto r = ik_[index(s)].solve(X, LegIkMode::nearest);
+    const auto r = ik_[index(s)].solve(State::sole_pose(t), LegIkMode::nearest);
     q.template segment<LEG_DOF>(offset(s)) = r.q;
     return {r.status, r.clamped};
   }
@@ -95,13 +90,9 @@ template <class Scalar_> class WalkAdaptor {
   }
 
  private:
-  static constexpr std::size_t index(Side s) noexcept { return s == Side::left ? 0 : 1; }
   static constexpr int offset(Side s) noexcept { return s == Side::left ? LEFT_LEG : RIGHT_LEG; }
 
   LegIk<Scalar_> ik_[2];
-  Vec3<Scalar_> sole_[2] = {Vec3<Scalar_>::Zero(), Vec3<Scalar_>::Zero()};
-  Scalar_ leg_length_ = Scalar_(0), com_height_ = Scalar_(0);
-  Joints stance_ = Joints::Zero(), lower_ = Joints::Zero(), upper_ = Joints::Zero();
 };
 
 static_assert(gait::WalkerRobot<WalkAdaptor<double>>);

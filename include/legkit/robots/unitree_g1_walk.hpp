@@ -9,6 +9,7 @@
 
 #include "legkit/chain/humanoid.hpp"
 #include "legkit/core/rotation.hpp"
+#include "legkit/gait/adaptor_state.hpp"
 #include "legkit/gait/stance.hpp"
 #include "legkit/gait/walker_robot.hpp"
 #include "legkit/ik/leg_ik.hpp"
@@ -29,12 +30,16 @@ template <class Scalar_> struct StanceParams {
   bool com_over_footprint_middle = true;
 };
 
-template <class Scalar_> class WalkAdaptor {
+template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, BodyChains::dof> {
+  using State = gait::AdaptorState<Scalar_, BodyChains::dof>;
+  using State::index, State::sole_, State::leg_length_, State::com_height_, State::stance_, State::lower_,
+      State::upper_;
+
  public:
   using Scalar = Scalar_;
   using Body = Humanoid<BodyChains, Scalar_>;
   static constexpr int dof = BodyChains::dof;
-  using Joints = Vec<Scalar_, dof>;
+  using Joints = typename State::Joints;
   using LegQ = Vec<Scalar_, LEG_DOF>;
 
   explicit WalkAdaptor(const StanceParams<Scalar_>& sp = {})
@@ -71,22 +76,13 @@ template <class Scalar_> class WalkAdaptor {
     com_height_ = com.z() - sole_[0].z();
   }
 
-  [[nodiscard]] Vec3<Scalar_> neutral_sole(Side s) const noexcept { return sole_[index(s)]; }
-  [[nodiscard]] Scalar_ leg_length() const noexcept { return leg_length_; }
-  [[nodiscard]] Scalar_ com_height() const noexcept { return com_height_; }
-  [[nodiscard]] const Joints& stance() const noexcept { return stance_; }
-  [[nodiscard]] const Joints& lower() const noexcept { return lower_; }
-  [[nodiscard]] const Joints& upper() const noexcept { return upper_; }
   [[nodiscard]] const Body& body() const noexcept { return body_; }
 
   /// The leg's joints for a sole pose in the pelvis frame (LegIk, nearest
   /// mode: ok only if the exact chain meets the target; otherwise the nearest
   /// safe q inside the limits and why).
   gait::LegSolve solve_leg(Side s, const gait::FootTarget<Scalar_>& t, Joints& q) noexcept {
-    Pose<Scalar_> X;
-    X.p = t.p_TorsoSole;
-    X.R = rot_z(t.yaw_rad);
-    const auto r = ik_[index(s)].solve(X, LegIkMode::nearest);
+    const auto r = ik_[index(s)].solve(State::sole_pose(t), LegIkMode::nearest);
     q.template segment<LEG_DOF>(BodyChains::leg_offset(s)) = r.q;
     return {r.status, r.clamped};
   }
@@ -109,7 +105,6 @@ template <class Scalar_> class WalkAdaptor {
   }
 
  private:
-  static constexpr std::size_t index(Side s) noexcept { return s == Side::left ? 0 : 1; }
   /// The branch of a standing leg: knees bent (the IK's reference for choosing among its branches).
   static LegQ knees_bent() noexcept {
     LegQ q = LegQ::Zero();
@@ -121,9 +116,6 @@ template <class Scalar_> class WalkAdaptor {
 
   Body body_;
   LegIk<LegChain, Scalar_> ik_[2];
-  Vec3<Scalar_> sole_[2] = {Vec3<Scalar_>::Zero(), Vec3<Scalar_>::Zero()};
-  Scalar_ leg_length_ = Scalar_(0), com_height_ = Scalar_(0);
-  Joints stance_ = Joints::Zero(), lower_ = Joints::Zero(), upper_ = Joints::Zero();
 };
 
 static_assert(gait::WalkerRobot<WalkAdaptor<double>>);
