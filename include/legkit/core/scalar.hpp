@@ -48,5 +48,24 @@ template <class S> constexpr S clamp(const S& x, const S& lo, const S& hi) noexc
   return x < lo ? lo : (hi < x ? hi : x);
 }
 
+/// a ./ b and a / b coefficient by coefficient, each a plain scalar division.
+/// Why not Eigen's cwiseQuotient or operator/: with NEON (ARMv7, Cortex-A8)
+/// Eigen divides float packets by a reciprocal estimate and two Newton steps,
+/// which is not correctly rounded (up to ~1e-7 relative: the speed limiters
+/// lost idempotence and exact maxima, issue 13), and for a divisor near the
+/// float maximum the reciprocal is subnormal, which NEON flushes to zero. NEON
+/// has no divide instruction and GCC does not vectorise a float division for
+/// it, so these stay IEEE divisions (VFP vdiv) with vectorisation on.
+template <class S, int N> [[nodiscard]] Vec<S, N> quotient(const Vec<S, N>& a, const Vec<S, N>& b) noexcept {
+  Vec<S, N> q;
+  for (Eigen::Index i = 0; i < N; ++i) q(i) = a(i) / b(i);
+  return q;
+}
+template <class S, int N> [[nodiscard]] Vec<S, N> quotient(const Vec<S, N>& a, const S& b) noexcept {
+  Vec<S, N> q;
+  for (Eigen::Index i = 0; i < N; ++i) q(i) = a(i) / b;
+  return q;
+}
+
 }  // namespace detail
 }  // namespace legkit

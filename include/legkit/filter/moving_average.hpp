@@ -46,7 +46,7 @@ class MovingAverage {
     Command mean = Command::Zero();
     for (int i = 0; i < count_; ++i) {
       const Command& s = samples_[static_cast<std::size_t>(i)];
-      for (Eigen::Index a = 0; a < 3; ++a) mean(a) += s(a) / n;  // scalar division: see detail::quotient (limit/)
+      mean += detail::quotient(s, n);  // scalar divisions (core/scalar.hpp: NEON)
     }
     if (!mean.allFinite()) {  // rounding of means at the largest finite values only
       status_ = PolicyStatus::nonfinite_input;

@@ -96,11 +96,9 @@ template <class Scalar_> class SixDofLegIk {
     const S big = (p_target.cwiseAbs().maxCoeff() > hip.cwiseAbs().maxCoeff() ? p_target.cwiseAbs().maxCoeff()
                                                                                  : hip.cwiseAbs().maxCoeff());
     if (!legkit::detail::all_finite(d) || big > far) {
-      // No overflow: both terms are at most 1. Divided one scalar at a time on
-      // purpose: Eigen's NEON packet division (ARMv7) goes through a reciprocal,
-      // and 1/big is subnormal, which NEON flushes to zero (found under qemu).
-      Vec3<S> ds;
-      for (int k = 0; k < 3; ++k) ds(k) = p_target(k) / big - hip(k) / big;
+      // No overflow: both terms are at most 1 (detail::quotient: on NEON a
+      // packet division would go through 1/big, subnormal, flushed to zero).
+      const Vec3<S> ds = legkit::detail::quotient(p_target, big) - legkit::detail::quotient(hip, big);
       const S n = ds.norm();
       if (!(n > S(0)) || !legkit::detail::is_finite(n)) return res;  // invalid_input: no direction
       if (!legkit::detail::all_finite(d) || d.norm() > far) p_target = hip + ds * (far / n);

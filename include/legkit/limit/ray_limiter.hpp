@@ -11,25 +11,6 @@
 #include "legkit/limit/speed_limiter.hpp"
 
 namespace legkit {
-namespace detail {
-/// a ./ b and a / b coefficient by coefficient, each a plain scalar division.
-/// Why not Eigen's cwiseQuotient or operator/: with NEON (ARMv7, Cortex-A8)
-/// Eigen divides float packets by a reciprocal estimate and two Newton steps,
-/// which is not correctly rounded (up to ~1e-7 relative): the limiter then
-/// lost idempotence, exact per-axis maxima and monotonicity (issue 13). NEON has
-/// no divide instruction and GCC does not vectorise a float division for it, so
-/// these stay IEEE divisions (VFP vdiv) with vectorisation on.
-template <class S> [[nodiscard]] WalkCommand<S> quotient(const WalkCommand<S>& a, const WalkCommand<S>& b) noexcept {
-  WalkCommand<S> q;
-  for (Eigen::Index i = 0; i < 3; ++i) q(i) = a(i) / b(i);
-  return q;
-}
-template <class S> [[nodiscard]] WalkCommand<S> quotient(const WalkCommand<S>& a, S b) noexcept {
-  WalkCommand<S> q;
-  for (Eigen::Index i = 0; i < 3; ++i) q(i) = a(i) / b;
-  return q;
-}
-}  // namespace detail
 
 /// A limiter whose region is {c : Gauge_::value(u(c)) ≤ 1}, u the command
 /// normalised by the per-axis maxima (the x maximum chosen by the sign of vx).
