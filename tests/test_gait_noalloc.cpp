@@ -13,6 +13,7 @@
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
 #include "legkit/stabilize/tilt_reduction.hpp"
 #include "legkit/stabilize/v_foot_placement.hpp"
@@ -31,7 +32,8 @@ namespace {
 template <class S> struct AllStabilizers : gait::DefaultPolicies<S> {
   using Stabilizer = stabilize::StabilizerSum<stabilize::AnkleStrategy<S>, stabilize::HipStrategy<S>,
                                               stabilize::TiltReduction<S>, stabilize::ArmSwing<S>,
-                                              stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>>;
+                                              stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>,
+                                              stabilize::SagittalAnkleStrategy<S>>;
 };
 
 struct Listener {

@@ -40,8 +40,8 @@ template struct legkit::ContactUpdate<float>;
 template struct legkit::ContactUpdate<double>;
 template struct legkit::CenterOfPressure<float>;
 template struct legkit::CenterOfPressure<double>;
-template struct legkit::LateralLoadDifference<float>;
-template struct legkit::LateralLoadDifference<double>;
+template struct legkit::LoadDifference<float>;
+template struct legkit::LoadDifference<double>;
 template struct legkit::CenterOfPressureParams<float>;
 template struct legkit::CenterOfPressureParams<double>;
 template legkit::CenterOfPressure<float> legkit::center_of_pressure(const legkit::FootLoadCells<float>&,

@@ -2,13 +2,15 @@
 // extension) as properties: the correcting direction for a load on either
 // foot edge, saturation at their limits, zero output on zero error, neutral
 // output and a reason for NaN/inf sensors, dead cells and bad parameters,
-// and the sum of several equal to the sum of their outputs.
+// and the sum of several equal to the sum of their outputs; the sagittal
+// ankle strategy likewise for a load on the toes or the heel.
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
 #include "legkit/stabilize/tilt_reduction.hpp"
 #include "legkit/stabilize/v_foot_placement.hpp"
@@ -62,7 +64,7 @@ template <class S> bool finite(const gait::StabilizerOutput<S>& o) {
   bool f = o.torso_shift_m.allFinite();
   for (const auto& c : o.leg)
     f = f && c.p_sole_m.allFinite() && std::isfinite(c.hip_roll_rad) && std::isfinite(c.ankle_roll_rad) &&
-        std::isfinite(c.shoulder_pitch_rad) && std::isfinite(c.yaw_rad);
+        std::isfinite(c.shoulder_pitch_rad) && std::isfinite(c.yaw_rad) && std::isfinite(c.ankle_pitch_rad);
   return f;
 }
 
@@ -177,6 +179,91 @@ TEST_CASE_TEMPLATE("one dead cell: the ankle output stays finite and within its 
     CHECK(std::abs(oa.leg[0].ankle_roll_rad) <= a.params().threshold_rad);
     CHECK(std::abs(oh.leg[0].hip_roll_rad) <= h.params().max_hip_rad);
   }
+}
+
+/// A frame on one support foot with `load` N split so that (front − back)/Σp = skew.
+template <class S> Frame<S> toe_frame(Side support, S skew, S load = S(40)) {
+  Frame<S> f(support, S(0), load);
+  FootLoadCells<S>& c = support == Side::left ? f.sensors.left_foot : f.sensors.right_foot;
+  const S front = load * (S(1) + skew) / S(4), back = load * (S(1) - skew) / S(4);
+  c.load_N = {back, back, front, front};  // cell order: back_left, back_right, front_left, front_right
+  return f;
+}
+
+TEST_CASE_TEMPLATE("sagittal load difference: front minus back, offsets removed, NaN refused", S, float, double) {
+  FootLoadCells<S> c;
+  c.load_N = {S(1), S(2), S(5), S(7)};
+  const std::array<S, load_cell::count> off{S(0.5), S(0.5), S(1), S(1)};
+  const auto d = sagittal_load_difference(c, off);
+  CHECK(d.status == PolicyStatus::ok);
+  CHECK(d.d_N == doctest::Approx((S(4) + S(6)) - (S(0.5) + S(1.5))));
+  CHECK(lateral_load_difference(c, off).d_N == doctest::Approx((S(0.5) + S(4)) - (S(1.5) + S(6))));
+  c.load_N[2] = std::numeric_limits<S>::quiet_NaN();
+  const auto n = sagittal_load_difference(c, off);
+  CHECK(n.status == PolicyStatus::nonfinite_input);
+  CHECK(n.d_N == S(0));
+}
+
+TEST_CASE_TEMPLATE("sagittal ankle strategy pitches the support ankle against the loaded toes or heel, up to its threshold",
+                   S, float, double) {
+  SagittalAnkleParams<S> p;
+  p.pd.nominal_rate = S(0);  // the raw dx / Σp
+  REQUIRE(p.check().ok());
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<S> skew(S(-1), S(1));
+  for (int i = 0; i < 200; ++i) {
+    const Side side = i % 2 ? Side::left : Side::right;
+    const S k = skew(rng);
+    SagittalAnkleStrategy<S> a(p);
+    const Frame<S> f = toe_frame(side, k);
+    gait::StabilizerInput<S> in = f.in;
+    in.sensors = &f.sensors;
+    const auto o = run(a, in);
+    CHECK(a.status() == StabilizerStatus::ok);
+    const std::size_t s = side == Side::left ? 0 : 1;
+    const S pitch = o.leg[s].ankle_pitch_rad;
+    CHECK(o.leg[1 - s].ankle_pitch_rad == S(0));  // only the support foot
+    CHECK(std::abs(pitch) <= p.threshold_rad);
+    if (std::abs(k) <= p.pd.dead_band) CHECK(pitch == S(0));
+    else CHECK(pitch * k < S(0));  // load on the toes (k > 0): negative pitch, the toes up, the heel pressed down
+    CHECK(o.leg[s].ankle_roll_rad == S(0));  // the lateral split is even
+  }
+  p.pd.kp = S(100);
+  SagittalAnkleStrategy<S> a(p);
+  const Frame<S> f = toe_frame(Side::left, S(-1));
+  gait::StabilizerInput<S> in = f.in;
+  in.sensors = &f.sensors;
+  CHECK(run(a, in).leg[0].ankle_pitch_rad == doctest::Approx(p.threshold_rad).epsilon(Tol<S>::v));
+}
+
+TEST_CASE_TEMPLATE("sagittal ankle strategy: even load, NaN cells, dead foot, standing, bad parameters", S, float, double) {
+  SagittalAnkleStrategy<S> a;
+  Frame<S> even(Side::right, S(0.7));  // all the deviation lateral: nothing sagittal to correct
+  CHECK(zero(run(a, even.in)));
+  CHECK(a.status() == StabilizerStatus::ok);
+  Frame<S> nan(Side::left, S(0));
+  nan.sensors.left_foot.load_N[3] = std::numeric_limits<S>::quiet_NaN();
+  CHECK(zero(run(a, nan.in)));
+  CHECK(a.status() == StabilizerStatus::nonfinite_input);
+  Frame<S> dead(Side::left, S(0), S(0));
+  CHECK(zero(run(a, dead.in)));
+  CHECK(a.status() == StabilizerStatus::no_support_load);
+  Frame<S> standing(Side::left, S(0));
+  standing.in.state = gait::WalkerState::standing;
+  CHECK(zero(run(a, standing.in)));
+  CHECK(a.status() == StabilizerStatus::inactive);
+  SagittalAnkleParams<S> bad;
+  bad.threshold_rad = S(-0.1);
+  CHECK(bad.check().error == ConfigError::negative);
+  bad = {};
+  bad.pd.dead_band = std::numeric_limits<S>::infinity();
+  CHECK(!bad.check().ok());
+  SagittalAnkleStrategy<S> b(bad);
+  const Frame<S> f = toe_frame(Side::left, S(0.9));
+  gait::StabilizerInput<S> in = f.in;
+  in.sensors = &f.sensors;
+  CHECK(zero(run(b, in)));
+  CHECK(b.status() == StabilizerStatus::invalid_config);
 }
 
 TEST_CASE_TEMPLATE("hip strategy: only beyond the ankle's threshold, opposite, 4 : 1, holds the step", S, float, double) {
@@ -436,4 +523,6 @@ template class legkit::stabilize::TiltReduction<float>;
 template class legkit::stabilize::ArmSwing<float>;
 template class legkit::stabilize::VFootPlacement<float>;
 template class legkit::stabilize::CapturePointStepping<float>;
+template class legkit::stabilize::SagittalAnkleStrategy<float>;
+template class legkit::stabilize::SagittalAnkleStrategy<double>;
 template class legkit::stabilize::StabilizerSum<legkit::stabilize::AnkleStrategy<double>, legkit::stabilize::HipStrategy<double>>;

@@ -73,6 +73,9 @@ void apply_overrides(sim::StabilizerSetup& s) {
     else if (k == "cap_rate") s.capture_params.max_rate_m_s = v;
     else if (k == "cap_tau") s.capture_params.return_tau_s = v;
     else if (k == "cap_cop") s.capture_params.cop_weight = v;
+    else if (k == "sag_kp") s.sagittal_params.pd.kp = v;
+    else if (k == "sag_db") s.sagittal_params.pd.dead_band = v;
+    else if (k == "sag_threshold") s.sagittal_params.threshold_rad = v;
     else if (k == "v") s.v_feet = v != 0.0;
     else if (k == "spread") s.v_params.spread_rad = v;
     else std::fprintf(stderr, "push_experiments: unknown --set %s\n", k.c_str());
@@ -83,10 +86,21 @@ std::vector<Config> configs() {
   sim::StabilizerSetup ankle = sim::ankle_stabilizer();
   sim::StabilizerSetup thesis = sim::thesis_stabilizer();
   sim::StabilizerSetup best = sim::recommended_stabilizer();
+  sim::StabilizerSetup sagittal = sim::sagittal_stabilizer();
   apply_overrides(ankle);
   apply_overrides(thesis);
   apply_overrides(best);
-  return {{"none", std::nullopt}, {"ankle", ankle}, {"ankle + hip (thesis)", thesis}, {"best: ankle + capture point", best}};
+  apply_overrides(sagittal);
+  return {{"none", std::nullopt},
+          {"ankle", ankle},
+          {"ankle + hip (thesis)", thesis},
+          {"best: ankle + capture point", best},
+          {"best + sagittal ankle", sagittal}};
+}
+
+/// The sagittal ankle strategy only where it has something to do: pushes from the front and the back.
+bool for_direction(const Config& c, sim::PushFrom from) {
+  return c.stabilizer && c.stabilizer->sagittal_ankle ? from == sim::PushFrom::front : true;
 }
 
 std::string pct(int ok, int n) {
@@ -303,12 +317,15 @@ int main(int argc, char** argv) {
            std::string(frontback_only ? " --frontback-only" : (frontback ? " --frontback" : "")) +
            " --readme README.md`; " + std::to_string(runs) +
            " pushes per cell, alternately from either side (left/right, front/back), the impact phase uniform over the gait cycle "
-           "(push k: seed 7000 + k, the same pushes for every configuration); survival = no fall within 3 s after the impact. "
+           "(push k: seed " + std::to_string(seed_base) + " + k, the same pushes for every configuration); survival = no fall within 3 s after the impact. "
            "Energies measured at impact in the simulation (mean over the cell's pushes).");
   std::vector<std::pair<sim::PushFrom, sim::PushFrom>> directions{{sim::PushFrom::left, sim::PushFrom::right}};
   if (frontback_only) directions.clear();
   if (frontback) directions.push_back({sim::PushFrom::front, sim::PushFrom::back});
+  const std::vector<Config> all_configs = cs;
   for (const auto& dir : directions) {
+    cs = all_configs;
+    std::erase_if(cs, [&](const Config& c) { return !for_direction(c, dir.first); });
     for (const sim::PushGait g : {sim::PushGait::in_place, sim::PushGait::forward}) {
       rep.line();
       rep.line(std::string("**Pushes from the ") + sim::to_string(dir.first) + " and the " + sim::to_string(dir.second) +

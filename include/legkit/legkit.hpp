@@ -99,6 +99,7 @@
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_status.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
 #include "legkit/stabilize/support_foot_load.hpp"

@@ -39,6 +39,11 @@ StabilizerSetup recommended_stabilizer() {
   s.capture = true;
   return s;
 }
+StabilizerSetup sagittal_stabilizer() {
+  StabilizerSetup s = recommended_stabilizer();
+  s.sagittal_ankle = true;
+  return s;
+}
 
 double push_release_angle_rad(double energy_J, const PendulumParams& p) {
   for (std::size_t i = 0; i < thesis_push_energies_J.size(); ++i)

@@ -30,6 +30,8 @@ double pendulum_swing_time_s(double angle_rad, const PendulumParams& p = {});
 StabilizerSetup ankle_stabilizer();
 StabilizerSetup thesis_stabilizer();
 StabilizerSetup recommended_stabilizer();
+/// The recommended setup plus the sagittal ankle strategy (pushes from the front and the back).
+StabilizerSetup sagittal_stabilizer();
 
 struct PushOutcome {
   bool hit = false;        ///< the bob touched the robot

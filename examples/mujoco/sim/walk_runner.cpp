@@ -55,7 +55,8 @@ template <class S> struct LipmPolicies : gait::DefaultPolicies<S> {};
 template <class S> struct StabilizedPolicies : gait::DefaultPolicies<S> {
   using Stabilizer = stabilize::StabilizerSum<stabilize::AnkleStrategy<S>, stabilize::HipStrategy<S>,
                                               stabilize::TiltReduction<S>, stabilize::ArmSwing<S>,
-                                              stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>>;
+                                              stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>,
+                                              stabilize::SagittalAnkleStrategy<S>>;
 };
 template <class S> struct SinePolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::SineSway<S>;
@@ -392,9 +393,13 @@ WalkResult run_robot(Simulation& sim, const Adaptor& robot, const WalkSetup& set
     cap.load = load;
     cap.com_height_m = robot.com_height();
     if (!st.capture) cap.step_gain = 0.0;
+    auto sag = st.sagittal_params;
+    sag.load = load;
+    if (!st.sagittal_ankle) sag.pd.kp = sag.pd.kd = 0.0;
     parts.stabilizer = typename P::Stabilizer(stabilize::AnkleStrategy<S>(ankle), stabilize::HipStrategy<S>(hip),
                                               stabilize::TiltReduction<S>(tilt), stabilize::ArmSwing<S>(arms),
-                                              stabilize::VFootPlacement<S>(v), stabilize::CapturePointStepping<S>(cap));
+                                              stabilize::VFootPlacement<S>(v), stabilize::CapturePointStepping<S>(cap),
+                                              stabilize::SagittalAnkleStrategy<S>(sag));
   }
   gait::Walker<Adaptor, P> walker(robot, setup.params, parts);
   return drive(sim, walker, robot, setup);

@@ -15,6 +15,7 @@
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/tilt_reduction.hpp"
 #include "legkit/stabilize/v_foot_placement.hpp"
 
@@ -54,7 +55,9 @@ struct Perturbations {
 /// knows of the robot: the cells' offsets and layout, the leg length and CoM height.
 struct StabilizerSetup {
   bool ankle = false, hip = false, tilt = false, arms = false, v_feet = false, capture = false;
+  bool sagittal_ankle = false;
   stabilize::AnkleStrategyParams<double> ankle_params{};
+  stabilize::SagittalAnkleParams<double> sagittal_params{};
   stabilize::HipStrategyParams<double> hip_params{};
   stabilize::TiltReductionParams<double> tilt_params{};
   stabilize::ArmSwingParams<double> arm_params{};

@@ -84,24 +84,45 @@ template <class Scalar_>
   return out;
 }
 
+/// A load difference between two edges of one foot, N, and whether it is usable.
 template <class Scalar_>
-struct LateralLoadDifference {
-  Scalar_ d_N = Scalar_(0);  ///< left minus right, N; > 0: load on the left cells
+struct LoadDifference {
+  Scalar_ d_N = Scalar_(0);  ///< first edge minus second, N (lateral: left − right; sagittal: front − back)
   PolicyStatus status = PolicyStatus::ok;
 };
+template <class Scalar_> using LateralLoadDifference = LoadDifference<Scalar_>;
+
+namespace detail {
+/// (p_a + p_b) − (p_c + p_d), offset-corrected; non-finite: 0, nonfinite_input.
+template <class Scalar_>
+[[nodiscard]] LoadDifference<Scalar_> edge_load_difference(const FootLoadCells<Scalar_>& cells,
+                                                           const std::array<Scalar_, load_cell::count>& cell_offset_N,
+                                                           std::size_t a, std::size_t b, std::size_t c,
+                                                           std::size_t d) noexcept {
+  const auto p = [&](std::size_t k) { return cells.load_N[k] - cell_offset_N[k]; };
+  const Scalar_ diff = (p(a) + p(b)) - (p(c) + p(d));
+  if (!std::isfinite(diff)) return {Scalar_(0), PolicyStatus::nonfinite_input};
+  return {diff, PolicyStatus::ok};
+}
+}  // namespace detail
 
 /// d = (p_bl + p_fl) − (p_br + p_fr) of the support foot (offset-corrected).
 /// Any NaN/inf cell, or an overflowing result: d = 0 (the neutral input of
 /// the ankle/hip PD controller), status nonfinite_input. Cost: O(1), 8 flops.
 template <class Scalar_>
-[[nodiscard]] LateralLoadDifference<Scalar_> lateral_load_difference(
+[[nodiscard]] LoadDifference<Scalar_> lateral_load_difference(
     const FootLoadCells<Scalar_>& cells, const std::array<Scalar_, load_cell::count>& cell_offset_N = {}) noexcept {
-  std::array<Scalar_, load_cell::count> p{};
-  for (std::size_t c = 0; c < load_cell::count; ++c) p[c] = cells.load_N[c] - cell_offset_N[c];
-  const Scalar_ d = (p[load_cell::back_left] + p[load_cell::front_left]) -
-                    (p[load_cell::back_right] + p[load_cell::front_right]);
-  if (!std::isfinite(d)) return {Scalar_(0), PolicyStatus::nonfinite_input};
-  return {d, PolicyStatus::ok};
+  return detail::edge_load_difference(cells, cell_offset_N, load_cell::back_left, load_cell::front_left,
+                                      load_cell::back_right, load_cell::front_right);
+}
+
+/// The sagittal counterpart: d = (p_fl + p_fr) − (p_bl + p_br), > 0 with the
+/// load on the toes. Same failure values and cost as lateral_load_difference.
+template <class Scalar_>
+[[nodiscard]] LoadDifference<Scalar_> sagittal_load_difference(
+    const FootLoadCells<Scalar_>& cells, const std::array<Scalar_, load_cell::count>& cell_offset_N = {}) noexcept {
+  return detail::edge_load_difference(cells, cell_offset_N, load_cell::front_left, load_cell::front_right,
+                                      load_cell::back_left, load_cell::back_right);
 }
 
 }  // namespace legkit

@@ -1,6 +1,7 @@
 // The support foot's load as the coronal stabilisers read it (thesis §6.5.3):
 // which foot carries the robot, its normalised lateral load difference
-// d / Σp with d = (p_bl + p_fl) − (p_br + p_fr), and its centre of pressure.
+// d / Σp with d = (p_bl + p_fl) − (p_br + p_fr), the sagittal one (front −
+// back) for the sagittal ankle strategy, and its centre of pressure.
 #pragma once
 
 #include "legkit/core/policy_status.hpp"
@@ -45,6 +46,7 @@ template <class Scalar_> struct SupportLoadParams {
 template <class Scalar_> struct SupportLoad {
   Side side = Side::left;  ///< the support foot
   Scalar_ d_norm = Scalar_(0);         ///< d / Σp in [−1, 1]; > 0: load on the foot's left (+y) edge
+  Scalar_ dx_norm = Scalar_(0);        ///< the sagittal (p_fl + p_fr − p_bl − p_br) / Σp in [−1, 1]; > 0: on the toes
   Scalar_ total_N = Scalar_(0);
   Eigen::Matrix<Scalar_, 2, 1> p_Foot_cop_m = Eigen::Matrix<Scalar_, 2, 1>::Zero();
   StabilizerStatus status = StabilizerStatus::no_support_load;
@@ -75,8 +77,9 @@ template <class Scalar_>
     s = total[0] >= total[1] ? Side::left : Side::right;
   out.side = s;
   const std::size_t k = side_index(s);
-  const LateralLoadDifference<Scalar_> d = lateral_load_difference(*cells[k], params.cell_offset_N[k]);
-  if (d.status != PolicyStatus::ok || !std::isfinite(total[k])) {
+  const LoadDifference<Scalar_> d = lateral_load_difference(*cells[k], params.cell_offset_N[k]);
+  const LoadDifference<Scalar_> dx = sagittal_load_difference(*cells[k], params.cell_offset_N[k]);
+  if (d.status != PolicyStatus::ok || dx.status != PolicyStatus::ok || !std::isfinite(total[k])) {
     out.status = StabilizerStatus::nonfinite_input;
     return out;
   }
@@ -88,6 +91,7 @@ template <class Scalar_>
   const CenterOfPressure<Scalar_> cop = center_of_pressure(*cells[k], cp);
   out.total_N = total[k];
   out.d_norm = std::clamp(d.d_N / total[k], Scalar_(-1), Scalar_(1));
+  out.dx_norm = std::clamp(dx.d_N / total[k], Scalar_(-1), Scalar_(1));
   if (cop.valid) out.p_Foot_cop_m = cop.p_Foot_cop_m;
   out.status = StabilizerStatus::ok;
   return out;
