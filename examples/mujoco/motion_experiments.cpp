@@ -7,7 +7,8 @@
 //   motion_experiments --render DIR [--out DIR]
 //
 // --runs: kicks and positioning steps per experiment (default 20 kicks, 50
-// positioning steps; N sets both); --readme: replace the block between
+// positioning steps; N sets both); --kick-window NEAR FAR: where the ball
+// lies ahead of the standing robot, m (default 0.10 0.40); --readme: replace the block between
 // <!-- motion_experiments:begin --> and <!-- motion_experiments:end --> in FILE
 // (only at the full counts: kicks >= 20, positioning steps >= 50); --render:
 // records the kick of seed 100 into DIR (PNGs, MP4, animation; the animation
@@ -24,6 +25,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -38,24 +40,6 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 constexpr double walk_speed = 0.15;  // m/s toward the ball (assumed: well inside the walk's range)
 
-struct Stats {
-  std::vector<double> v;
-  void add(double x) { v.push_back(x); }
-  [[nodiscard]] double mean() const {
-    double s = 0.0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / double(v.size());
-  }
-  [[nodiscard]] double max() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
-  [[nodiscard]] double min() const { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
-  [[nodiscard]] double median() const {
-    if (v.empty()) return 0.0;
-    std::vector<double> c = v;
-    std::sort(c.begin(), c.end());
-    return c[c.size() / 2];
-  }
-};
-
 // ---- kicks -------------------------------------------------------------------
 
 struct KickOutcome {
@@ -67,10 +51,24 @@ struct KickOutcome {
 
 /// Walk toward a ball at a seeded place; kick (or, baseline, just walk on
 /// and stop at the same times as the kick run did: t_accept).
-KickOutcome kick_run(std::uint32_t seed, bool kick, double t_accept = -1.0, WalkResult* out = nullptr,
-                     const RenderOptions* render = nullptr) {
+/// How far ahead of the standing robot the ball is placed, m (uniform). The
+/// default is the kick test's window of issue 11 (10–40 cm ahead): the nearest
+/// balls are inside the approach step's minimum once the walk has started,
+/// and are refused as too close (counted in the table).
+struct KickWindow {
+  double near_m = 0.10, far_m = 0.40;
+};
+
+std::string range_m(const KickWindow& w) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.2f–%.2f", w.near_m, w.far_m);
+  return b;
+}
+
+KickOutcome kick_run(const KickWindow& window, std::uint32_t seed, bool kick, double t_accept = -1.0,
+                     WalkResult* out = nullptr, const RenderOptions* render = nullptr) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> ux(0.30, 0.60), uy(-0.03, 0.03), side(0.0, 1.0);
+  std::uniform_real_distribution<double> ux(window.near_m, window.far_m), uy(-0.03, 0.03), side(0.0, 1.0);
   const double foot_y = side(rng) < 0.5 ? 0.05 : -0.05;  // in front of the left or the right foot
   BallParams ball;
   ball.p_World_xy = Eigen::Vector2d(ux(rng), foot_y + uy(rng));
@@ -386,6 +384,7 @@ int main(int argc, char** argv) {
   std::string readme;
   bool only_path = false;
   std::string render_dir;
+  KickWindow window;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       kicks = positionings = std::max(1, std::atoi(argv[++i]));
@@ -397,10 +396,13 @@ int main(int argc, char** argv) {
       only_dribble = true;
     } else if (std::strcmp(argv[i], "--readme") == 0 && i + 1 < argc) {
       readme = argv[++i];
+    } else if (std::strcmp(argv[i], "--kick-window") == 0 && i + 2 < argc) {
+      window.near_m = std::atof(argv[++i]);
+      window.far_m = std::atof(argv[++i]);
     } else if (std::strcmp(argv[i], "--render") == 0 && i + 1 < argc) {
       render_dir = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: %s [--runs N] [--readme FILE] [--render DIR]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--runs N] [--kick-window NEAR FAR] [--readme FILE] [--render DIR]\n", argv[0]);
       return 2;
     }
   }
@@ -410,7 +412,7 @@ int main(int argc, char** argv) {
     ro.name = "motion_kick";
     ro.caption = "FUmanoid: kick from walking (seed 100)";
     WalkResult r;
-    const KickOutcome k = kick_run(100, true, -1.0, &r, &ro);
+    const KickOutcome k = kick_run(window, 100, true, -1.0, &r, &ro);
     std::printf("kick seed 100: accepted %d, ball travel %.2f m, fell %d\n%s", k.accepted, k.travel_m, k.fell,
                 summary(r.render).c_str());
     if (!r.render.animation.empty()) {
@@ -429,11 +431,13 @@ int main(int argc, char** argv) {
   if (only_dribble || only_path) kicks = positionings = 0;
   // Kicks vs walking into the ball, same seeds.
   int accepted = 0, touched = 0, falls_k = 0, falls_w = 0;
+  std::map<std::string, int> refused;  // the last refusal of each kick never accepted
   Stats travel_k, travel_w, fwd_k, fwd_w, dir_k, speed_k, speed_w;
   for (int i = 0; i < kicks; ++i) {
     const std::uint32_t seed = 100 + std::uint32_t(i);
-    const KickOutcome k = kick_run(seed, true), w = kick_run(seed, false, k.t_accept);
+    const KickOutcome k = kick_run(window, seed, true), w = kick_run(window, seed, false, k.t_accept);
     accepted += k.accepted;
+    if (!k.accepted) ++refused[gait::to_string(k.last_refusal)];
     touched += k.touched_kicking_foot;
     falls_k += k.fell;
     falls_w += w.fell;
@@ -450,11 +454,14 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   md << "Kicks from walking (" << kicks << " runs, seeds 100–" << 100 + kicks - 1
-     << "; ball 0.30–0.60 m ahead, ±3 cm about a foot's line; the robot walks at " << walk_speed
+     << "; ball " << range_m(window) << " m ahead, ±3 cm about a foot's line; the robot walks at " << walk_speed
      << " m/s and asks for a kick every behaviour tick until it is accepted, stops 2 s later), against walking into the same ball (the same command, stopped at the same time):\n\n";
   md << "| | kick | walking into it |\n|---|---|---|\n";
   std::snprintf(buf, sizeof buf, "| accepted / touched by the kicking foot | %d / %d of %d | – |\n", accepted, touched, kicks);
   md << buf;
+  std::string why;
+  for (const auto& [reason, n] : refused) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + reason;
+  md << "| never accepted (the last refusal) | " << (why.empty() ? std::string("none") : why) << " | – |\n";
   std::snprintf(buf, sizeof buf, "| ball travel, median (min–max), m | %.2f (%.2f–%.2f) | %.2f (%.2f–%.2f) |\n",
                 travel_k.median(), travel_k.min(), travel_k.max(), travel_w.median(), travel_w.min(), travel_w.max());
   md << buf;
@@ -529,7 +536,7 @@ int main(int argc, char** argv) {
   }
   if (!only_path) {
     WalkResult k, p, d;
-    kick_run(100, true, -1.0, &k);
+    kick_run(window, 100, true, -1.0, &k);
     path_run(0, false, &p);
     dribble_run(900, &d);
     const bool ok = plots(out, k, p, d);

@@ -34,6 +34,7 @@
 
 namespace sim = legkit::sim;
 using sim::Report;
+using sim::Stats;
 using sim::replace_block;
 namespace gait = legkit::gait;
 using legkit::WalkCommand;
@@ -57,28 +58,6 @@ std::string fmt(const char* f, double v) {
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
-
-struct Stats {
-  std::vector<double> v;
-  void add(double x) { v.push_back(x); }
-  [[nodiscard]] double mean() const {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / double(v.size());
-  }
-  [[nodiscard]] double min() const { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
-  [[nodiscard]] double max() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
-  [[nodiscard]] double max_abs() const {
-    double m = 0;
-    for (double x : v) m = std::max(m, std::abs(x));
-    return m;
-  }
-  [[nodiscard]] double mean_abs() const {
-    double s = 0;
-    for (double x : v) s += std::abs(x);
-    return v.empty() ? 0.0 : s / double(v.size());
-  }
-};
 
 /// The straight walk of thesis §8: from the end line (x = −3 m) of the 6 m
 /// field to the other (x = +3 m) at a fixed step length, 4 steps/s.

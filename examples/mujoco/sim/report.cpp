@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -34,6 +36,30 @@ bool replace_block(const std::string& file, const std::string& text, const std::
   }
   std::printf("README block %s rewritten in %s\n", name.c_str(), file.c_str());
   return true;
+}
+
+double Stats::mean() const {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / double(v.size());
+}
+double Stats::min() const { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+double Stats::max() const { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+double Stats::median() const {
+  if (v.empty()) return 0.0;
+  std::vector<double> c = v;
+  std::sort(c.begin(), c.end());
+  return c[c.size() / 2];
+}
+double Stats::mean_abs() const {
+  double s = 0.0;
+  for (double x : v) s += std::abs(x);
+  return v.empty() ? 0.0 : s / double(v.size());
+}
+double Stats::max_abs() const {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
 }
 
 }  // namespace legkit::sim
