@@ -5,6 +5,7 @@
 #include <array>
 
 #include "legkit/core/policy_status.hpp"
+#include "legkit/core/scalar.hpp"
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/filter/walk_command.hpp"
 

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "legkit/core/policy_status.hpp"
+#include "legkit/core/scalar.hpp"
 #include "legkit/filter/walk_command.hpp"
 #include "legkit/limit/speed_limiter.hpp"
 
