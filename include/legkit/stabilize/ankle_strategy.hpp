@@ -86,6 +86,28 @@ template <class Scalar_> class LoadPd {
     e_prev_ = e;
     return p.kp * e + p.kd * rate_;
   }
+  /// One frame of a load strategy (ankle, hip, sagittal ankle): false while
+  /// not walking, without support load or on non-finite input (the derivative
+  /// restarted, `status` says why); else true, `side` the support foot and
+  /// `u` the PD of its lateral d / Σp (or, `sagittal`, its front/back dx / Σp).
+  bool frame(const gait::StabilizerInput<Scalar_>& in, const SupportLoadParams<Scalar_>& load_params,
+             const LoadPdParams<Scalar_>& p, bool sagittal, StabilizerStatus& status, Side& side, Scalar_& u) noexcept {
+    if (!stabilising_state(in.state)) {
+      restart();
+      status = StabilizerStatus::inactive;
+      return false;
+    }
+    const SupportLoad<Scalar_> load = support_foot_load(in, load_params);
+    if (!load.ok() || !std::isfinite(in.dt_s)) {
+      restart();
+      status = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
+      return false;
+    }
+    side = load.side;
+    u = update(p, load.side, sagittal ? load.dx_norm : load.d_norm, in.step_progress, in.dt_s);
+    status = StabilizerStatus::ok;
+    return true;
+  }
   /// Forget the derivative (a gap in the input), keep the learned profile.
   void restart() noexcept {
     have_ = false;
@@ -99,6 +121,40 @@ template <class Scalar_> class LoadPd {
   Scalar_ e_prev_ = Scalar_(0), rate_ = Scalar_(0);
   std::array<std::array<Scalar_, bins>, 2> nominal_{};
   std::array<std::array<std::uint32_t, bins>, 2> seen_{};
+};
+
+/// What the load strategies (ankle, hip, sagittal ankle) hold and answer:
+/// their parameters, checked once, the load PD and the status of the last frame.
+template <class Scalar_, class Params_> class LoadStrategy {
+ public:
+  using Scalar = Scalar_;
+  using Params = Params_;
+  LoadStrategy() noexcept = default;
+  explicit LoadStrategy(const Params& p) noexcept : params_(p), config_(p.check()) {}
+
+  void reset() noexcept {
+    pd_.reset();
+    status_ = StabilizerStatus::inactive;
+  }
+  [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
+  [[nodiscard]] ConfigCheck config() const noexcept { return config_; }
+  [[nodiscard]] const Params& params() const noexcept { return params_; }
+
+ protected:
+  /// This frame's support side and PD output u (LoadPd::frame), or false:
+  /// invalid parameters (invalid_config) or one of LoadPd::frame's reasons.
+  bool frame(const gait::StabilizerInput<Scalar>& in, bool sagittal, Side& side, Scalar& u) noexcept {
+    if (!config_.ok()) {
+      status_ = StabilizerStatus::invalid_config;
+      return false;
+    }
+    return pd_.frame(in, params_.load, params_.pd, sagittal, status_, side, u);
+  }
+
+  Params params_{};
+  ConfigCheck config_ = Params{}.check();
+  LoadPd<Scalar> pd_{};
+  StabilizerStatus status_ = StabilizerStatus::inactive;
 };
 }  // namespace detail
 
@@ -135,12 +191,14 @@ template <class Scalar_> struct AnkleStrategyParams {
 /// opposite sign made every push worse).
 /// Neutral (nothing added) while not walking, without support load, on
 /// non-finite cells (derivative restarted) and with invalid parameters; status() says why.
-template <class Scalar_> class AnkleStrategy {
+template <class Scalar_> class AnkleStrategy : public detail::LoadStrategy<Scalar_, AnkleStrategyParams<Scalar_>> {
+  using Base = detail::LoadStrategy<Scalar_, AnkleStrategyParams<Scalar_>>;
+  using Base::params_, Base::config_, Base::status_;
+
  public:
-  using Scalar = Scalar_;
-  using Params = AnkleStrategyParams<Scalar_>;
-  AnkleStrategy() noexcept = default;
-  explicit AnkleStrategy(const Params& p) noexcept : params_(p), config_(p.check()) {}
+  using typename Base::Scalar;
+  using typename Base::Params;
+  using Base::Base;
 
   void update(const gait::StabilizerInput<Scalar>& in, gait::StabilizerOutput<Scalar>& out) noexcept {
     if (!config_.ok()) {
@@ -148,30 +206,16 @@ template <class Scalar_> class AnkleStrategy {
       return;
     }
     std::array<Scalar, 2> target{};
-    if (!stabilising_state(in.state)) {
-      pd_.restart();
-      status_ = StabilizerStatus::inactive;
-      return smooth(target, in.dt_s, out);
-    }
-    const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
-    if (!load.ok() || !std::isfinite(in.dt_s)) {
-      pd_.restart();
-      status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
-      return smooth(target, in.dt_s, out);
-    }
-    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
-    target[side_index(load.side)] = std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
-    status_ = StabilizerStatus::ok;
+    Side side = Side::left;
+    Scalar u = Scalar(0);
+    if (this->frame(in, false, side, u))
+      target[side_index(side)] = std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
     smooth(target, in.dt_s, out);
   }
   void reset() noexcept {
-    pd_.reset();
+    Base::reset();
     smoothed_ = {};
-    status_ = StabilizerStatus::inactive;
   }
-  [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
-  [[nodiscard]] ConfigCheck config() const noexcept { return config_; }
-  [[nodiscard]] const Params& params() const noexcept { return params_; }
 
  private:
   /// Adds the corrections: target itself without the low-pass, else each
@@ -189,11 +233,7 @@ template <class Scalar_> class AnkleStrategy {
     }
   }
 
-  Params params_{};
-  ConfigCheck config_ = Params{}.check();
-  detail::LoadPd<Scalar> pd_{};
   std::array<Scalar, 2> smoothed_{};
-  StabilizerStatus status_ = StabilizerStatus::inactive;
 };
 
 static_assert(gait::Stabilizer<AnkleStrategy<double>>);

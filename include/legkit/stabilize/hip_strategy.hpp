@@ -42,49 +42,24 @@ template <class Scalar_> struct HipStrategyParams {
 /// the opposite sign of the ankle's +clamp(u, ±threshold) (u: the PD of d / Σp,
 /// see AnkleStrategy); sets hold_step while that is not 0. Neutral in the same
 /// cases as AnkleStrategy, with the same status values.
-template <class Scalar_> class HipStrategy {
+template <class Scalar_> class HipStrategy : public detail::LoadStrategy<Scalar_, HipStrategyParams<Scalar_>> {
+  using Base = detail::LoadStrategy<Scalar_, HipStrategyParams<Scalar_>>;
+  using Base::params_;
+
  public:
-  using Scalar = Scalar_;
-  using Params = HipStrategyParams<Scalar_>;
-  HipStrategy() noexcept = default;
-  explicit HipStrategy(const Params& p) noexcept : params_(p), config_(p.check()) {}
+  using typename Base::Scalar;
+  using typename Base::Params;
+  using Base::Base;
 
   void update(const gait::StabilizerInput<Scalar>& in, gait::StabilizerOutput<Scalar>& out) noexcept {
-    if (!config_.ok()) {
-      status_ = StabilizerStatus::invalid_config;
-      return;
-    }
-    if (!stabilising_state(in.state)) {
-      pd_.restart();
-      status_ = StabilizerStatus::inactive;
-      return;
-    }
-    const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
-    if (!load.ok() || !std::isfinite(in.dt_s)) {
-      pd_.restart();
-      status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
-      return;
-    }
-    const Scalar u = pd_.update(params_.pd, load.side, load.d_norm, in.step_progress, in.dt_s);
+    Side side = Side::left;
+    Scalar u = Scalar(0);
+    if (!this->frame(in, false, side, u)) return;
     const Scalar excess = u - std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
     const Scalar hip = -std::clamp(params_.ratio * excess, -params_.max_hip_rad, params_.max_hip_rad);
-    out.leg[side_index(load.side)].hip_roll_rad += hip;
+    out.leg[side_index(side)].hip_roll_rad += hip;
     if (hip != Scalar(0) && params_.hold_step) out.hold_step = true;
-    status_ = StabilizerStatus::ok;
   }
-  void reset() noexcept {
-    pd_.reset();
-    status_ = StabilizerStatus::inactive;
-  }
-  [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
-  [[nodiscard]] ConfigCheck config() const noexcept { return config_; }
-  [[nodiscard]] const Params& params() const noexcept { return params_; }
-
- private:
-  Params params_{};
-  ConfigCheck config_ = Params{}.check();
-  detail::LoadPd<Scalar> pd_{};
-  StabilizerStatus status_ = StabilizerStatus::inactive;
 };
 
 static_assert(gait::Stabilizer<HipStrategy<double>>);

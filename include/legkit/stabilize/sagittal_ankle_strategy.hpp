@@ -39,46 +39,22 @@ template <class Scalar_> struct SagittalAnkleParams {
 /// here a negative pitch about the torso's +y, the lifted heel pressed down.
 /// Neutral (nothing added) while not walking, without support load, on
 /// non-finite cells (derivative restarted) and with invalid parameters; status() says why.
-template <class Scalar_> class SagittalAnkleStrategy {
+template <class Scalar_>
+class SagittalAnkleStrategy : public detail::LoadStrategy<Scalar_, SagittalAnkleParams<Scalar_>> {
+  using Base = detail::LoadStrategy<Scalar_, SagittalAnkleParams<Scalar_>>;
+  using Base::params_;
+
  public:
-  using Scalar = Scalar_;
-  using Params = SagittalAnkleParams<Scalar_>;
-  SagittalAnkleStrategy() noexcept = default;
-  explicit SagittalAnkleStrategy(const Params& p) noexcept : params_(p), config_(p.check()) {}
+  using typename Base::Scalar;
+  using typename Base::Params;
+  using Base::Base;
 
   void update(const gait::StabilizerInput<Scalar>& in, gait::StabilizerOutput<Scalar>& out) noexcept {
-    if (!config_.ok()) {
-      status_ = StabilizerStatus::invalid_config;
-      return;
-    }
-    if (!stabilising_state(in.state)) {
-      pd_.restart();
-      status_ = StabilizerStatus::inactive;
-      return;
-    }
-    const SupportLoad<Scalar> load = support_foot_load(in, params_.load);
-    if (!load.ok() || !std::isfinite(in.dt_s)) {
-      pd_.restart();
-      status_ = load.ok() ? StabilizerStatus::nonfinite_input : load.status;
-      return;
-    }
-    const Scalar u = pd_.update(params_.pd, load.side, load.dx_norm, in.step_progress, in.dt_s);
-    out.leg[side_index(load.side)].ankle_pitch_rad -= std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
-    status_ = StabilizerStatus::ok;
+    Side side = Side::left;
+    Scalar u = Scalar(0);
+    if (!this->frame(in, true, side, u)) return;
+    out.leg[side_index(side)].ankle_pitch_rad -= std::clamp(u, -params_.threshold_rad, params_.threshold_rad);
   }
-  void reset() noexcept {
-    pd_.reset();
-    status_ = StabilizerStatus::inactive;
-  }
-  [[nodiscard]] StabilizerStatus status() const noexcept { return status_; }
-  [[nodiscard]] ConfigCheck config() const noexcept { return config_; }
-  [[nodiscard]] const Params& params() const noexcept { return params_; }
-
- private:
-  Params params_{};
-  ConfigCheck config_ = Params{}.check();
-  detail::LoadPd<Scalar> pd_{};
-  StabilizerStatus status_ = StabilizerStatus::inactive;
 };
 
 static_assert(gait::Stabilizer<SagittalAnkleStrategy<double>>);
