@@ -436,6 +436,23 @@ TEST_CASE_TEMPLATE("capture point: the swing foot steps toward the tipping side,
   CHECK(c.status() == StabilizerStatus::nonfinite_input);
   CHECK(finite(o));
   CHECK(std::abs(o.leg[1].p_sole_m.y()) <= std::abs(held.leg[1].p_sole_m.y()) + S(p.max_rate_m_s) * S(0.01));
+  // Finite but absurd tilt and rates (found by fuzz_stabilizers: ξ overflowed, the offsets became NaN):
+  // held with the same reason; a capture point near the float maximum stays bounded by max_step.
+  const S top = std::numeric_limits<S>::max();
+  for (const S big : {top, -top, S(1e30), S(1e20)}) {
+    Frame<S> h(Side::left, S(0));
+    h.in.tilt_rad = Vec<S, 2>(big, big);
+    h.sensors.imu.gyro_rad_s = Vec3<S>(big, big, S(0));
+    CapturePointStepping<S> cb(p);
+    for (int k = 0; k < 20; ++k) {
+      const auto ob = run(cb, h.in);
+      REQUIRE(finite(ob));
+      for (const auto& leg : ob.leg) {
+        CHECK(std::abs(leg.p_sole_m.x()) <= p.max_step_m + Tol<S>::v);
+        CHECK(std::abs(leg.p_sole_m.y()) <= p.max_step_m + Tol<S>::v);
+      }
+    }
+  }
 }
 
 TEST_CASE_TEMPLATE("a sum of stabilisers outputs the sum of their outputs", S, float, double) {

@@ -67,7 +67,8 @@ template <class Scalar_> struct CapturePointParams {
 /// moves (rate-limited) toward step_gain·(ξ beyond the dead band), laterally
 /// clamped to [−max_inward, max_step] outward, sagittally to ±max_step; the
 /// stance foot's offset returns to 0 with return_tau_s. Adds the offsets to
-/// each leg's p_sole_m. Non-finite IMU values: offsets held, nonfinite_input.
+/// each leg's p_sole_m. Non-finite IMU values, or values so large that ξ
+/// overflows: offsets held, nonfinite_input.
 template <class Scalar_> class CapturePointStepping {
  public:
   using Scalar = Scalar_;
@@ -101,6 +102,14 @@ template <class Scalar_> class CapturePointStepping {
     const Scalar omega = std::sqrt(params_.gravity_m_s2 / h);
     xi_ = Vec2(h * (pitch + wy / omega), -h * (roll + wx / omega));
     if (load.ok()) xi_ += params_.cop_weight * load.p_Foot_cop_m;
+    if (!xi_.allFinite()) {  // finite but absurd tilt or rates overflowed (found by fuzz_stabilizers)
+      xi_.setZero();
+      status_ = StabilizerStatus::nonfinite_input;
+      add(out);
+      return;
+    }
+    // No foot reaches a capture point a kilometre away: bounded, so the norm cannot overflow.
+    xi_ = xi_.cwiseMax(Vec2::Constant(Scalar(-1e3))).cwiseMin(Vec2::Constant(Scalar(1e3)));
     const Scalar n = xi_.norm();
     const Vec2 beyond = n > params_.dead_band_m ? Vec2(xi_ * ((n - params_.dead_band_m) / n)) : Vec2::Zero();
     const std::size_t sw = side_index(in.swing);
