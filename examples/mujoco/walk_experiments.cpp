@@ -563,18 +563,23 @@ int render(Report& rep, const Options& o) {
     const auto still = [&](double t, const std::string& label) {
       if (const sim::RenderedFrame* f = r.render.nearest(t); f && !f->png.empty()) stills.push_back({f->png, label});
     };
+    const auto readme_animation = [&] {
+      if (r.render.animation.empty()) return;
+      const fs::path to = fs::path(o.out) / ("walk_" + sc.name + fs::path(r.render.animation).extension().string());
+      fs::copy_file(r.render.animation, to, fs::copy_options::overwrite_existing, ec);
+      rep.line("  README animation: " + to.string() + (ec ? " NOT copied: " + ec.message() : std::string()));
+    };
     if (sc.name == "fumanoid_forward") {
       still(sc.setup.settle_s, "start");
       still(mid_swing(r, 4.0), "mid-swing");
-      if (!r.render.animation.empty()) {
-        const fs::path to = fs::path(o.out) / ("walk_" + sc.name + fs::path(r.render.animation).extension().string());
-        fs::copy_file(r.render.animation, to, fs::copy_options::overwrite_existing, ec);
-        rep.line("  README animation: " + to.string() + (ec ? " NOT copied: " + ec.message() : std::string()));
-      }
+      readme_animation();
     } else if (sc.name == "fumanoid_sideways") {
       still(mid_swing(r, 4.0), "sideways");
     } else if (sc.name == "op3_forward") {
       still(mid_swing(r, 4.0), "OP3");
+    } else if (sc.name == "g1_in_place") {
+      still(mid_swing(r, 4.0), "G1");
+      readme_animation();
     }
   }
   // The README's strip: the stills side by side, each 400 px wide.
