@@ -165,6 +165,49 @@ TEST_CASE_TEMPLATE("ankle and hip strategies: zero error, NaN cells, dead foot, 
   CHECK(hb.check().error == ConfigError::negative);
 }
 
+/// A frame on one support foot with `load` N split so that (front − back)/Σp = skew.
+template <class S> Frame<S> toe_frame(Side support, S skew, S load = S(40)) {
+  Frame<S> f(support, S(0), load);
+  FootLoadCells<S>& c = support == Side::left ? f.sensors.left_foot : f.sensors.right_foot;
+  const S front = load * (S(1) + skew) / S(4), back = load * (S(1) - skew) / S(4);
+  c.load_N = {back, back, front, front};  // cell order: back_left, back_right, front_left, front_right
+  return f;
+}
+
+TEST_CASE_TEMPLATE("a subnormal or tiny dt: every load strategy's output finite and within its bound (fuzz_stabilizers)",
+                   S, float, double) {
+  AnkleStrategyParams<S> ap;
+  ap.pd.kd = S(0);  // kd 0 turned an infinite rate into 0·inf = NaN
+  ap.pd.nominal_rate = S(0);
+  HipStrategyParams<S> hp;
+  hp.pd = ap.pd;
+  hp.ratio = S(0);
+  SagittalAnkleParams<S> sp;
+  sp.pd = ap.pd;
+  sp.pd.kd = S(0.1);
+  for (const S dt : {std::numeric_limits<S>::denorm_min(), S(4) * std::numeric_limits<S>::denorm_min(), S(1e-30)}) {
+    AnkleStrategy<S> a(ap);
+    HipStrategy<S> h(hp);
+    SagittalAnkleStrategy<S> g(sp);
+    for (int k = 0; k < 6; ++k) {
+      const S skew = k % 2 ? S(0.9) : S(-0.9);  // the largest error steps between frames
+      Frame<S> f(Side::left, skew);
+      f.in.dt_s = dt;
+      const Frame<S> t = toe_frame(Side::left, skew);
+      gait::StabilizerInput<S> ti = t.in;
+      ti.sensors = &t.sensors;
+      ti.dt_s = dt;
+      const auto oa = run(a, f.in), oh = run(h, f.in), og = run(g, ti);
+      REQUIRE(finite(oa));
+      REQUIRE(finite(oh));
+      REQUIRE(finite(og));
+      CHECK(std::abs(oa.leg[0].ankle_roll_rad) <= ap.threshold_rad);
+      CHECK(std::abs(oh.leg[0].hip_roll_rad) <= hp.max_hip_rad);
+      CHECK(std::abs(og.leg[0].ankle_pitch_rad) <= sp.threshold_rad);
+    }
+  }
+}
+
 TEST_CASE_TEMPLATE("one dead cell: the ankle output stays finite and within its threshold", S, float, double) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<S> skew(S(-1), S(1));
@@ -179,15 +222,6 @@ TEST_CASE_TEMPLATE("one dead cell: the ankle output stays finite and within its 
     CHECK(std::abs(oa.leg[0].ankle_roll_rad) <= a.params().threshold_rad);
     CHECK(std::abs(oh.leg[0].hip_roll_rad) <= h.params().max_hip_rad);
   }
-}
-
-/// A frame on one support foot with `load` N split so that (front − back)/Σp = skew.
-template <class S> Frame<S> toe_frame(Side support, S skew, S load = S(40)) {
-  Frame<S> f(support, S(0), load);
-  FootLoadCells<S>& c = support == Side::left ? f.sensors.left_foot : f.sensors.right_foot;
-  const S front = load * (S(1) + skew) / S(4), back = load * (S(1) - skew) / S(4);
-  c.load_N = {back, back, front, front};  // cell order: back_left, back_right, front_left, front_right
-  return f;
 }
 
 TEST_CASE_TEMPLATE("sagittal load difference: front minus back, offsets removed, NaN refused", S, float, double) {

@@ -79,12 +79,17 @@ template <class Scalar_> class LoadPd {
     } else {
       const Scalar_ raw = (e - e_prev_) / dt_s;
       const Scalar_ k = dt_s / (p.derivative_tau_s + dt_s);
-      rate_ = legkit::detail::flush_subnormal(rate_ + k * (raw - rate_));
+      const Scalar_ next = rate_ + k * (raw - rate_);
+      // A dt so small (subnormal) that the difference quotient overflows gives
+      // no new derivative: an infinite rate made u NaN (found by fuzz_stabilizers).
+      if (std::isfinite(next)) rate_ = legkit::detail::flush_subnormal(next);
     }
     have_ = true;
     side_ = support;
     e_prev_ = e;
-    return p.kp * e + p.kd * rate_;
+    // kd·rate may still overflow for a huge finite rate: u bounded far beyond any
+    // threshold, so the strategies' clamps and the hip's excess stay finite.
+    return legkit::detail::clamp(p.kp * e + p.kd * rate_, Scalar_(-1e3), Scalar_(1e3));
   }
   /// One frame of a load strategy (ankle, hip, sagittal ankle): false while
   /// not walking, without support load or on non-finite input (the derivative
