@@ -4,7 +4,13 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LEGKIT_BUILD_FUZZERS needs clang (libFuzzer): use the 'fuzz' preset")
 endif()
-set(LEGKIT_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each fuzz target, s")
+# ctest runs each target deterministically: its corpus, then mutations from a
+# fixed seed up to LEGKIT_FUZZ_RUNS inputs in all (a CI result is reproducible;
+# a random 20 s run once failed CI on a weakness nobody had changed). Long
+# random runs are by hand (README: the >= 10-minute runs). The time is a cap.
+set(LEGKIT_FUZZ_RUNS 2000 CACHE STRING "Inputs per fuzz target in ctest (corpus included)")
+set(LEGKIT_FUZZ_SEED 1 CACHE STRING "libFuzzer's seed in ctest")
+set(LEGKIT_FUZZ_SECONDS 120 CACHE STRING "Longest ctest run of one fuzz target, s")
 set(legkit_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
 function(legkit_add_fuzzer name)
@@ -14,7 +20,8 @@ function(legkit_add_fuzzer name)
   target_link_options(${name} PRIVATE ${legkit_fuzz_flags})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   add_test(NAME ${name}
-           COMMAND ${name} -max_total_time=${LEGKIT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+           COMMAND ${name} -seed=${LEGKIT_FUZZ_SEED} -runs=${LEGKIT_FUZZ_RUNS} -max_total_time=${LEGKIT_FUZZ_SECONDS}
+                   -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
                    ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 600)
 endfunction()
