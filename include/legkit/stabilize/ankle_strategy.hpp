@@ -52,6 +52,19 @@ template <class Scalar_> struct LoadPdParams {
 };
 
 namespace detail {
+/// The checks every load strategy's parameters share: the support load, the
+/// PD, and a threshold in [0, 1] rad.
+template <class Scalar_>
+[[nodiscard]] ConfigCheck check_load_pd(const SupportLoadParams<Scalar_>& load, const LoadPdParams<Scalar_>& pd,
+                                        Scalar_ threshold_rad) noexcept {
+  ConfigCheck r = load.check();
+  if (r.ok()) r = pd.check();
+  if (!r.ok()) return r;
+  legkit::detail::ConfigChecker c;
+  c.bounded(threshold_rad, 1.0, "threshold_rad").require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad");
+  return c.result();
+}
+
 template <class Scalar_> class LoadPd {
  public:
   static constexpr std::size_t bins = 10;  ///< of the step's progress, per support side
@@ -177,12 +190,10 @@ template <class Scalar_> struct AnkleStrategyParams {
   Scalar_ output_tau_s = Scalar_(0);
 
   [[nodiscard]] ConfigCheck check() const noexcept {
-    ConfigCheck r = load.check();
-    if (r.ok()) r = pd.check();
+    const ConfigCheck r = detail::check_load_pd(load, pd, threshold_rad);
     if (!r.ok()) return r;
     legkit::detail::ConfigChecker c;
-    c.bounded(threshold_rad, 1.0, "threshold_rad").require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad")
-        .bounded(output_tau_s, 10.0, "output_tau_s")
+    c.bounded(output_tau_s, 10.0, "output_tau_s")
         .require(output_tau_s >= Scalar_(0), ConfigError::negative, "output_tau_s");
     return c.result();
   }

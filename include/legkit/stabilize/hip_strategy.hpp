@@ -24,13 +24,10 @@ template <class Scalar_> struct HipStrategyParams {
   bool hold_step = true;
 
   [[nodiscard]] ConfigCheck check() const noexcept {
-    ConfigCheck r = load.check();
-    if (r.ok()) r = pd.check();
+    const ConfigCheck r = detail::check_load_pd(load, pd, threshold_rad);
     if (!r.ok()) return r;
     legkit::detail::ConfigChecker c;
-    c.bounded(threshold_rad, 1.0, "threshold_rad")
-        .require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad")
-        .bounded(ratio, 100.0, "ratio")
+    c.bounded(ratio, 100.0, "ratio")
         .require(ratio >= Scalar_(0), ConfigError::negative, "ratio")
         .bounded(max_hip_rad, 1.5, "max_hip_rad")
         .require(max_hip_rad >= Scalar_(0), ConfigError::negative, "max_hip_rad");

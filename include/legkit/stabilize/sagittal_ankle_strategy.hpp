@@ -22,14 +22,7 @@ template <class Scalar_> struct SagittalAnkleParams {
   /// Largest pitch correction, rad (assumed: as the coronal threshold, 0.1 rad; tune on the robot).
   Scalar_ threshold_rad = Scalar_(0.1);
 
-  [[nodiscard]] ConfigCheck check() const noexcept {
-    ConfigCheck r = load.check();
-    if (r.ok()) r = pd.check();
-    if (!r.ok()) return r;
-    legkit::detail::ConfigChecker c;
-    c.bounded(threshold_rad, 1.0, "threshold_rad").require(threshold_rad >= Scalar_(0), ConfigError::negative, "threshold_rad");
-    return c.result();
-  }
+  [[nodiscard]] ConfigCheck check() const noexcept { return detail::check_load_pd(load, pd, threshold_rad); }
 };
 
 /// Adds to the support leg's ankle_pitch_rad: −clamp(u, ±threshold), u the PD
