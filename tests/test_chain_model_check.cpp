@@ -121,3 +121,34 @@ TEST_CASE_TEMPLATE("a parallelogram bar of absurd length is refused (found by fu
     }
   CHECK(found);
 }
+
+// fuzz_chain: a chain of subnormal masses passed check() and its CoM Jacobian was
+// inf/NaN (1/total_mass overflows). Now a subnormal mass and a total below 1 mg are
+// refused; a massless chain is accepted and its CoM Jacobian is zero.
+TEST_CASE_TEMPLATE("subnormal and milligram masses are refused; a massless chain is kinematics only", S, float,
+                   double) {
+  using Chain = fumanoid::LegChain;
+  const auto good = fumanoid::leg_geometry<double>(Side::left);
+  const auto with_masses = [&](double m) {
+    auto g = good;
+    g.base.mass = m;
+    for (auto& j : g.joints) j.body.mass = j.bar_body.mass = m;
+    return g;
+  };
+  const double subnormal = 8.0 * double(std::numeric_limits<S>::denorm_min());
+  const ConfigCheck tiny = check(Model<Chain, S>(with_masses(subnormal)));
+  CHECK(tiny.error == ConfigError::magnitude);
+  CHECK(std::string(tiny.field) == "base.mass");
+  const ConfigCheck milligram = check(Model<Chain, S>(with_masses(1e-8)));
+  CHECK(milligram.error == ConfigError::magnitude);
+  CHECK(std::string(milligram.field) == "total_mass");
+  CHECK(check(Model<Chain, S>(with_masses(1e-3))).ok());
+
+  const Model<Chain, S> massless(with_masses(0.0));
+  REQUIRE(check(massless).ok());
+  Data<Chain, S> data;
+  Mat<S, 3, Chain::dof> J = Mat<S, 3, Chain::dof>::Constant(std::numeric_limits<S>::quiet_NaN());  // every entry written
+  const Vec<S, Chain::dof> q = Vec<S, Chain::dof>::Constant(S(0.2));
+  CHECK(com_jacobian(massless, data, q, J).allFinite());
+  CHECK(J.cwiseAbs().maxCoeff() == S(0));
+}

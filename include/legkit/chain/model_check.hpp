@@ -15,11 +15,14 @@ namespace detail {
 /// Largest |x| accepted for lengths (m) and masses (kg): beyond it a number
 /// is a unit or parsing error (a 1 km leg, a 1000 t robot), not a robot.
 inline constexpr double model_magnitude_max = 1e3;
+/// Smallest total mass (kg) of a chain with mass, and of a whole robot: 1 mg.
+inline constexpr double model_mass_min = 1e-6;
 
 template <class S> void check_body(ConfigChecker& c, S mass, const Vec3<S>& com, const char* mass_field,
                                    const char* com_field) noexcept {
+  // A subnormal mass is no body's (and 1/m of a sum of them overflows): refused like a 1000 t one.
   c.finite(mass, mass_field).require(mass >= S(0), ConfigError::negative, mass_field);
-  c.require(double(mass) <= model_magnitude_max, ConfigError::magnitude, mass_field);
+  c.bounded(mass, model_magnitude_max, mass_field);
   c.require(all_finite(com), ConfigError::not_finite, com_field);
   c.require(com.cwiseAbs().maxCoeff() <= S(model_magnitude_max), ConfigError::magnitude, com_field);
 }
@@ -49,7 +52,11 @@ template <class Chain_, class Scalar_> void check_model(ConfigChecker& c, const 
               "joints[].limits");
     c.require(m.q_lower(k) <= m.q_upper(k), ConfigError::unordered, "joints[].limits");
   }
-  c.finite(m.total_mass, "total_mass");
+  // 0 is a kinematics-only chain (zero CoM Jacobian); below 1 mg the CoM and its
+  // Jacobian divide by a number that is a unit error, not a robot.
+  c.finite(m.total_mass, "total_mass")
+      .require(m.total_mass == Scalar_(0) || double(m.total_mass) >= model_mass_min, ConfigError::magnitude,
+               "total_mass");
 }
 
 template <class G>
@@ -108,7 +115,7 @@ template <class LegChain_, class Scalar_>
   detail::check_model(c, robot.left);
   detail::check_model(c, robot.right);
   detail::check_body(c, robot.upper_mass, robot.upper_com, "upper_body.mass", "upper_body.com");
-  c.magnitude(robot.total_mass, 1e-6, 2 * detail::model_magnitude_max, "total_mass");
+  c.magnitude(robot.total_mass, detail::model_mass_min, 2 * detail::model_magnitude_max, "total_mass");
   return c.result();
 }
 
@@ -118,7 +125,7 @@ template <class Chains_, class Scalar_>
   detail::ConfigChecker c;
   robot.for_each_part([&](const auto& model, int) { detail::check_model(c, model); });
   detail::check_body(c, robot.pelvis_mass, robot.pelvis_com, "pelvis.mass", "pelvis.com");
-  c.magnitude(robot.total_mass, 1e-6, 8 * detail::model_magnitude_max, "total_mass");
+  c.magnitude(robot.total_mass, detail::model_mass_min, 8 * detail::model_magnitude_max, "total_mass");
   return c.result();
 }
 
