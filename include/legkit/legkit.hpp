@@ -80,6 +80,7 @@
 #include "legkit/gait/kick.hpp"
 #include "legkit/gait/lateral.hpp"
 #include "legkit/gait/lift.hpp"
+#include "legkit/gait/motion_queue.hpp"
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/phase_clock.hpp"
 #include "legkit/gait/preview_sway.hpp"

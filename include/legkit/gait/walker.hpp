@@ -7,6 +7,7 @@
 
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/gait/dribble.hpp"
+#include "legkit/gait/motion_queue.hpp"
 #include "legkit/gait/walker_params.hpp"
 #include "legkit/gait/odometry.hpp"
 #include "legkit/gait/walker_policies.hpp"
@@ -67,8 +68,7 @@ class Walker {
   /// Finish the current step, then one closing step to the stance (thesis §6.1.3).
   void stop() noexcept {
     if (state_ == WalkerState::starting || state_ == WalkerState::walking) stop_requested_ = true;
-    queue_.clear();
-    footstep_mode_ = false;
+    motions_.clear();
   }
 
   // ---- motions from walking (thesis §7) --------------------------------------
@@ -81,14 +81,9 @@ class Walker {
   /// returned, nothing queued): non-finite, closing the feet, beyond the reach,
   /// queue full, fallen, invalid parameters.
   FootstepStatus push_footstep(const Footstep<Scalar>& step) noexcept {
-    const FootstepStatus c = check_footstep(step);
-    if (c != FootstepStatus::ok) return c;
-    if (!params_.footsteps.reachable(step)) return FootstepStatus::out_of_reach;
-    if (!queue_.push({step, StepSource::footstep, false, next_id_})) return FootstepStatus::queue_full;
-    ++next_id_;
-    footstep_mode_ = true;
-    if (state_ == WalkerState::standing) start();
-    return FootstepStatus::ok;
+    const FootstepStatus s = motions_.push(step, gate(), params_.footsteps);
+    if (s == FootstepStatus::ok && state_ == WalkerState::standing) start();
+    return s;
   }
 
   /// Positioning step: one exact step (the swing foot's placement relative to
@@ -97,28 +92,12 @@ class Walker {
   /// (status clamped, the step says where), then the speed is zero and the
   /// walker stands. Replaces queued footsteps; starts the walk if standing.
   PositioningResult<Scalar> positioning_step(const Scalar& x_m, const Scalar& y_m, const Scalar& yaw_rad) noexcept {
-    PositioningResult<Scalar> r;
-    const Side side = y_m > Scalar(0)     ? Side::left
-                      : y_m < Scalar(0)   ? Side::right
-                      : yaw_rad > Scalar(0) ? Side::left
-                      : yaw_rad < Scalar(0) ? Side::right
-                                            : next_swing();
-    r.step = {side, x_m, y_m, yaw_rad};
-    if (state_ == WalkerState::fallen) r.status = FootstepStatus::fallen;
-    else if (!valid_ || !params_.footsteps.valid()) r.status = FootstepStatus::invalid_config;
-    else if (!params_.footsteps.finite(r.step)) r.status = FootstepStatus::nonfinite;
-    if (r.status != FootstepStatus::ok) return r;
-    bool clamped = false;
-    r.step = params_.footsteps.clamp(r.step, clamped);  // inward parts (legs crossing) become 0
-    r.status = check_footstep(r.step);
-    if (r.status != FootstepStatus::ok) return r;
-    queue_.clear();
-    footstep_mode_ = false;
-    queue_.push({r.step, StepSource::positioning, true, next_id_++});
+    const PositioningResult<Scalar> r =
+        motions_.positioning(x_m, y_m, yaw_rad, next_swing(), gate(), params_.footsteps);
+    if (!r.accepted()) return r;
     parts_.filter.reset();  // the speed is zero after the step
     stop_requested_ = false;
     if (state_ == WalkerState::standing) start();
-    r.status = clamped ? FootstepStatus::clamped : FootstepStatus::ok;
     return r;
   }
 
@@ -128,44 +107,10 @@ class Walker {
   /// max_forward_m); if the kicking foot swings next, one step at the running
   /// step's length comes first. The walk goes on with the command afterwards.
   KickResult<Scalar> kick(const KickRequest<Scalar>& req) noexcept {
-    KickResult<Scalar> k;
-    const FootstepParams<Scalar>& fp = params_.footsteps;
-    const KickParams<Scalar>& kp = params_.kick;
-    k.foot = req.foot == KickFoot::left    ? Side::left
-             : req.foot == KickFoot::right ? Side::right
-             : req.ball_y_m < Scalar(0)    ? Side::right
-                                           : Side::left;
-    if (state_ == WalkerState::fallen) return refuse(k, KickStatus::fallen);
-    if (!valid_ || !fp.valid() || !kp.valid()) return refuse(k, KickStatus::invalid_config);
-    if (!legkit::detail::is_finite(req.ball_x_m) || !legkit::detail::is_finite(req.ball_y_m))
-      return refuse(k, KickStatus::nonfinite);
-    if (state_ != WalkerState::walking || stop_requested_) return refuse(k, KickStatus::not_walking);
-    if (!queue_.empty() || footstep_mode_) return refuse(k, KickStatus::busy);
-    const Side kf = k.foot, other = kf == Side::left ? Side::right : Side::left;
-    const Odometry<Scalar> nk = sole(kf, Offset{});
-    if (std::abs(req.ball_y_m - nk.y) > kp.lateral_window_m) return refuse(k, KickStatus::lateral);
-    // The torso's advance until the kick step's mid-swing, from the oscillators'
-    // step ends (a foot lands at +s/2 and leaves at −s/2 of its step's length s).
-    const Scalar s = legkit::detail::clamp(plan_.length_m, -fp.max_backward_m, fp.max_forward_m);
-    const Scalar s_max = fp.max_forward_m;
-    const Side sw = clock_.swing_side();
-    Scalar ahead = offset(clock_.leg(sw == Side::left ? Side::right : Side::left), clock_.step_progress()).x +
-                   plan_.length_m / Scalar(2);
-    const bool extra = sw != kf;  // the kicking foot would swing next: one step first
-    if (extra) ahead += s;
-    // Approach step a, kick step s_max: the torso advances s/2 + a/2, then
-    // a/4 + s_max/4 to mid-swing, where the kicking foot is (s_max − a)/4
-    // ahead of its neutral place. Contact there gives a linear equation in a.
-    const Scalar a = Scalar(2) * (req.ball_x_m - ahead - s / Scalar(2) - s_max / Scalar(2) - nk.x - kp.contact_x_m);
-    k.approach_m = a;
-    if (a > s_max) return refuse(k, KickStatus::too_far);
-    if (a < kp.min_approach_m || a < -fp.max_backward_m) return refuse(k, KickStatus::too_close);
-    if (extra) queue_.push({{kf, s, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
-    queue_.push({{other, a, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
-    queue_.push({{kf, s_max, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
-    k.steps = extra ? 3u : 2u;
-    k.status = KickStatus::accepted;
-    return k;
+    const Side sw = clock_.swing_side(), sup = sw == Side::left ? Side::right : Side::left;
+    const KickGeometry<Scalar> now{sw, plan_.length_m, offset(clock_.leg(sup), clock_.step_progress()).x,
+                                   {sole(Side::left, Offset{}), sole(Side::right, Offset{})}};
+    return motions_.kick(req, gate(), params_.footsteps, params_.kick, now);
   }
 
   /// Ortho-dribbling (thesis §7, dribble.hpp): from now on the feet move to
@@ -184,12 +129,9 @@ class Walker {
   [[nodiscard]] bool dribbling() const noexcept { return dribbling_; }
 
   /// Drops every queued step and leaves footstep mode (the command walks again).
-  void clear_footsteps() noexcept {
-    queue_.clear();
-    footstep_mode_ = false;
-  }
-  [[nodiscard]] const FootstepQueue<Scalar, Queue>& footsteps() const noexcept { return queue_; }
-  [[nodiscard]] bool footstep_mode() const noexcept { return footstep_mode_; }
+  void clear_footsteps() noexcept { motions_.clear(); }
+  [[nodiscard]] const FootstepQueue<Scalar, Queue>& footsteps() const noexcept { return motions_.footsteps(); }
+  [[nodiscard]] bool footstep_mode() const noexcept { return motions_.footstep_mode(); }
 
   /// The placement (footstep.hpp) a plan gives the swing foot of a step, from
   /// the oscillators' ends of the step.
@@ -245,12 +187,10 @@ class Walker {
     parts_.fall.reset();
     tilt_.setZero();
     q_ = robot_.stance();
-    queue_.clear();
-    footstep_mode_ = false;
+    motions_.reset();
     source_ = StepSource::command;
     placement_ = {};
     footstep_id_ = 0;
-    next_id_ = 1;
     dribbling_ = false;
     dribble_offset_ = {};
     lean_ = Scalar(0);
@@ -309,7 +249,7 @@ class Walker {
     f.odometry = odometry_;
     f.report.contact_degraded = degraded_;
     f.source = source_;
-    f.footsteps_queued = queue_.size();
+    f.footsteps_queued = motions_.footsteps().size();
     events_ = nullptr;
     return f;
   }
@@ -412,7 +352,19 @@ class Walker {
     }
     scale_ = Scalar(1);
     plan_.lift_m = params_.lift_m;
-    if (serve_queue()) return;
+    if (const ServedStep<Scalar> queued = motions_.serve(clock_.swing_side(), params_.footsteps); queued.served) {
+      plan_.length_m = queued.plan.length_m;
+      plan_.width_m = queued.plan.width_m;
+      plan_.turn_rad = queued.plan.turn_rad;
+      source_ = queued.source;
+      footstep_id_ = queued.id;
+      if (queued.then_stand) stop_requested_ = true;
+      if (queued.closes) {  // this step closes to the stance
+        state_ = WalkerState::stopping;
+        closing_step_ = true;
+      }
+      return;
+    }
     LimitedCommand<Scalar> lc = parts_.limiter.limit(parts_.filter.value());
     report_limiter_ = lc.status;
     clipped_ = lc.clipped();
@@ -518,10 +470,10 @@ class Walker {
       scale_ = Scalar(0);
       closing_step_ = false;
       start_offsets_ = {};
-      footstep_mode_ = false;
+      motions_.end_footstep_mode();
       emit(done);
       emit(event(WalkerEventKind::stopped, t));
-      if (!queue_.empty()) start();  // a positioning step asked for while stopping
+      if (!motions_.footsteps().empty()) start();  // a positioning step asked for while stopping
       return;
     }
     clock_.next_step();
@@ -557,66 +509,8 @@ class Walker {
     return params_.slow_start_steps % 2 == 0 ? Side::left : Side::right;  // after the slow start from the left
   }
 
-  /// The checks every footstep request shares.
-  FootstepStatus check_footstep(const Footstep<Scalar>& f) const noexcept {
-    const FootstepParams<Scalar>& fp = params_.footsteps;
-    if (state_ == WalkerState::fallen) return FootstepStatus::fallen;
-    if (!valid_ || !fp.valid()) return FootstepStatus::invalid_config;
-    if (!fp.finite(f) || (f.swing != Side::left && f.swing != Side::right)) return FootstepStatus::nonfinite;
-    if (fp.crosses(f) || !plan_for(f).ok) return FootstepStatus::would_cross;
-    return FootstepStatus::ok;
-  }
-
-  /// The plan whose step ends at footstep f (the inverse of placement() for
-  /// oscillators whose feet land at ±s/2, open by 2w and ±φ: the defaults).
-  /// Not ok when the plan would need the swing leg to close the feet.
-  struct PlanFor {
-    StepPlan<Scalar> plan{};
-    bool ok = true;
-  };
-  [[nodiscard]] PlanFor plan_for(const Footstep<Scalar>& f) const noexcept {
-    PlanFor r;
-    const Scalar phi = f.yaw_rad / Scalar(2);  // the feet open by ±φ, the torso's heading stays midway
-    r.plan.length_m = f.x_m;                   // the feet land at ±s/2
-    Scalar w = f.y_m / Scalar(2);              // the feet open by 2w
-    const Scalar out = f.swing == Side::left ? w : -w;
-    if (out < Scalar(0)) {
-      if (out < -params_.footsteps.cross_tolerance) r.ok = false;
-      w = Scalar(0);
-    }
-    r.plan.width_m = w;
-    r.plan.turn_rad = phi;
-    return r;
-  }
-
-  /// Serves the footstep queue at a step boundary (walking); false: the
-  /// command gives the plan.
-  bool serve_queue() noexcept {
-    if (queue_.empty()) {
-      if (!footstep_mode_) return false;
-      source_ = StepSource::in_place;
-      if (params_.footsteps.empty_queue == EmptyQueue::stand) {
-        state_ = WalkerState::stopping;  // this step closes to the stance
-        closing_step_ = true;
-        footstep_mode_ = false;
-      }
-      return true;
-    }
-    const QueuedStep<Scalar>& q = queue_.front();
-    if (q.step.swing != clock_.swing_side()) {  // the other foot first: a step in place
-      source_ = StepSource::in_place;
-      return true;
-    }
-    const StepPlan<Scalar> p = plan_for(q.step).plan;
-    plan_.length_m = p.length_m;
-    plan_.width_m = p.width_m;
-    plan_.turn_rad = p.turn_rad;
-    source_ = q.source;
-    footstep_id_ = q.id;
-    if (q.then_stand) stop_requested_ = true;
-    queue_.pop();
-    return true;
-  }
+  /// What the motion requests check (motion_queue.hpp).
+  [[nodiscard]] MotionGate gate() const noexcept { return {state_, valid_, stop_requested_}; }
 
   /// Ortho-dribbling's offsets: only the swing foot moves toward its place
   /// (a foot on the ground does not slide), at most offset_rate_m_s; the lean
@@ -664,33 +558,13 @@ class Walker {
       land(p, side);
       side = side == Side::left ? Side::right : Side::left;
     };
-    const std::size_t max = WeightShiftInput<Scalar>::max_landings;
     if (stop_requested_) {  // this step, the closing step, standing
       next(StepPlan<Scalar>{});
       in.stops = true;
       return;
     }
-    const bool queued = footstep_mode_ || !queue_.empty();
-    if (!queued) {
-      while (in.n_landing < max) next(plan_);
-      return;
-    }
-    bool stand = footstep_mode_ && params_.footsteps.empty_queue == EmptyQueue::stand;
-    for (std::size_t i = 0; i < queue_.size() && in.n_landing < max; ++i) {
-      next(plan_for(queue_.at(i).step).plan);
-      stand = stand || queue_.at(i).then_stand;
-    }
-    if (stand && in.n_landing < max) {  // the closing step, then standing
-      next(StepPlan<Scalar>{});
-      in.stops = true;
-      return;
-    }
-    while (in.n_landing < max) next(footstep_mode_ ? StepPlan<Scalar>{} : plan_);
-  }
-
-  static KickResult<Scalar> refuse(KickResult<Scalar> k, KickStatus s) noexcept {
-    k.status = s;
-    return k;
+    const std::size_t room = WeightShiftInput<Scalar>::max_landings - in.n_landing;
+    in.stops = motions_.coming(plan_, params_.footsteps, room, next);  // queued steps, or the running plan
   }
 
   /// The foot's offset at progress u of the current step: the steady gait,
@@ -846,11 +720,10 @@ class Walker {
   Vec<Scalar, 2> tilt_ = Vec<Scalar, 2>::Zero();
   EventListeners<Scalar, Listeners> listeners_{};
   Frame* events_ = nullptr;
-  FootstepQueue<Scalar, Queue> queue_{};
-  bool footstep_mode_ = false;
+  MotionQueue<Scalar, Queue> motions_{};  ///< footsteps, positioning step, kick (motion_queue.hpp)
   StepSource source_ = StepSource::command;
   Footstep<Scalar> placement_{};
-  std::uint32_t footstep_id_ = 0, next_id_ = 1;
+  std::uint32_t footstep_id_ = 0;
   bool dribbling_ = false;
   DribbleParams<Scalar> dribble_{};
   std::array<Offset, 2> dribble_offset_{};
