@@ -7,8 +7,12 @@
 
 #include "legkit/chain/geometry.hpp"
 #include "legkit/core/scalar.hpp"
+#include "legkit/filter/walk_command.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace legkit::gait {
@@ -62,5 +66,79 @@ constexpr const char* to_string(DribbleStatus s) noexcept {
   }
   return "?";
 }
+
+/// Ortho-dribbling in the walker (walker.hpp forwards dribble(),
+/// stop_dribble(), dribbling()): the feet's offsets from their neutral places
+/// and the torso's lean, blending in while dribbling and out after it.
+template <class Scalar_> class Dribbling {
+ public:
+  /// A foot's offset from its neutral place, m (torso frame).
+  struct Offset {
+    Scalar_ x = Scalar_(0), y = Scalar_(0);
+  };
+
+  /// Dribble with p from now on (again: new parameters); refused while fallen.
+  DribbleStatus start(const DribbleParams<Scalar_>& p, bool fallen) noexcept {
+    if (fallen) return DribbleStatus::fallen;
+    if (!p.valid()) return DribbleStatus::invalid_config;
+    params_ = p;
+    active_ = true;
+    return DribbleStatus::ok;
+  }
+  /// Back to the normal stance: the offsets blend out over the next swings.
+  void stop() noexcept { active_ = false; }
+  [[nodiscard]] bool active() const noexcept { return active_; }
+  /// Not dribbling, no offsets, no lean (the last parameters stay).
+  void reset() noexcept {
+    active_ = false;
+    offset_ = {};
+    lean_ = Scalar_(0);
+  }
+
+  /// The dribbling speed limits on a limited command c (|vx|, |vy|, |ωz|);
+  /// true if they changed it.
+  bool limit(WalkCommand<Scalar_>& c) const noexcept {
+    bool clipped = false;
+    if (!active_) return clipped;
+    const Scalar_ lim[3] = {params_.max_vx, params_.max_vy, params_.max_turn};
+    for (int i = 0; i < 3; ++i) {
+      const Scalar_ v = legkit::detail::clamp(c(i), -lim[i], lim[i]);
+      clipped = clipped || v != c(i);
+      c(i) = v;
+    }
+    return clipped;
+  }
+
+  /// One frame: only the swing foot moves toward its place (a foot on the
+  /// ground does not slide), at most offset_rate_m_s; the lean follows
+  /// lean_fraction of the front foot's offset through a P controller.
+  void update(const Scalar_& dt, bool walking, Side swing) noexcept {
+    const DribbleParams<Scalar_>& d = params_;
+    const Scalar_ front_x = offset_[index(d.front)].x;
+    const Scalar_ lean_target = active_ ? d.lean_fraction * front_x : Scalar_(0);
+    const Scalar_ a = std::min(Scalar_(1), d.lean_gain_per_s * dt);
+    lean_ += a * (lean_target - lean_);
+    if (!walking) return;
+    const Scalar_ in = swing == Side::left ? Scalar_(-1) : Scalar_(1);  // inward: −y for the left foot
+    const Scalar_ tx = active_ ? (swing == d.front ? d.stagger_m : -d.stagger_m) : Scalar_(0);
+    const Scalar_ ty = active_ ? in * d.narrow_m : Scalar_(0);
+    const Scalar_ step = d.offset_rate_m_s * dt;
+    Offset& o = offset_[index(swing)];
+    o.x += legkit::detail::clamp(tx - o.x, -step, step);
+    o.y += legkit::detail::clamp(ty - o.y, -step, step);
+  }
+
+  [[nodiscard]] const Offset& offset(Side s) const noexcept { return offset_[index(s)]; }
+  /// The torso's lean forward, m (added to the weight shift's x).
+  [[nodiscard]] const Scalar_& lean() const noexcept { return lean_; }
+
+ private:
+  static constexpr std::size_t index(Side s) noexcept { return s == Side::left ? 0 : 1; }
+
+  bool active_ = false;
+  DribbleParams<Scalar_> params_{};
+  std::array<Offset, 2> offset_{};
+  Scalar_ lean_ = Scalar_(0);
+};
 
 }  // namespace legkit::gait

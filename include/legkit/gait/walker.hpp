@@ -118,15 +118,11 @@ class Walker {
   /// the front foot, and the commands are limited to the dribbling speeds
   /// (from the next step). Calling it again changes the parameters.
   DribbleStatus dribble(const DribbleParams<Scalar>& p) noexcept {
-    if (state_ == WalkerState::fallen) return DribbleStatus::fallen;
-    if (!p.valid()) return DribbleStatus::invalid_config;
-    dribble_ = p;
-    dribbling_ = true;
-    return DribbleStatus::ok;
+    return dribbling_.start(p, state_ == WalkerState::fallen);
   }
   /// Back to the normal stance: the offsets blend out over the next swings.
-  void stop_dribble() noexcept { dribbling_ = false; }
-  [[nodiscard]] bool dribbling() const noexcept { return dribbling_; }
+  void stop_dribble() noexcept { dribbling_.stop(); }
+  [[nodiscard]] bool dribbling() const noexcept { return dribbling_.active(); }
 
   /// Drops every queued step and leaves footstep mode (the command walks again).
   void clear_footsteps() noexcept { motions_.clear(); }
@@ -191,9 +187,7 @@ class Walker {
     source_ = StepSource::command;
     placement_ = {};
     footstep_id_ = 0;
-    dribbling_ = false;
-    dribble_offset_ = {};
-    lean_ = Scalar(0);
+    dribbling_.reset();
   }
 
   EventListeners<Scalar, Listeners>& listeners() noexcept { return listeners_; }
@@ -367,15 +361,8 @@ class Walker {
     }
     LimitedCommand<Scalar> lc = parts_.limiter.limit(parts_.filter.value());
     report_limiter_ = lc.status;
-    clipped_ = lc.clipped();
-    if (dribbling_) {  // the lower speed limits of ortho-dribbling
-      const Scalar lim[3] = {dribble_.max_vx, dribble_.max_vy, dribble_.max_turn};
-      for (int i = 0; i < 3; ++i) {
-        const Scalar c = legkit::detail::clamp(lc.command(i), -lim[i], lim[i]);
-        clipped_ = clipped_ || c != lc.command(i);
-        lc.command(i) = c;
-      }
-    }
+    const bool slower = dribbling_.limit(lc.command);  // the lower speed limits of ortho-dribbling
+    clipped_ = lc.clipped() || slower;
     const StepPlan<Scalar> p = StepPlan<Scalar>::from_command(lc.command, params_.steps_per_s);
     plan_.length_m = p.length_m;
     plan_.width_m = p.width_m;
@@ -512,26 +499,6 @@ class Walker {
   /// What the motion requests check (motion_queue.hpp).
   [[nodiscard]] MotionGate gate() const noexcept { return {state_, valid_, stop_requested_}; }
 
-  /// Ortho-dribbling's offsets: only the swing foot moves toward its place
-  /// (a foot on the ground does not slide), at most offset_rate_m_s; the lean
-  /// follows lean_fraction of the front foot's offset through a P controller.
-  void update_dribble(const Scalar& dt, bool walking) noexcept {
-    const DribbleParams<Scalar>& d = dribble_;
-    const Scalar front_x = dribble_offset_[index(d.front)].x;
-    const Scalar lean_target = dribbling_ ? d.lean_fraction * front_x : Scalar(0);
-    const Scalar a = std::min(Scalar(1), d.lean_gain_per_s * dt);
-    lean_ += a * (lean_target - lean_);
-    if (!walking) return;
-    const Side sw = clock_.swing_side();
-    const Scalar in = sw == Side::left ? Scalar(-1) : Scalar(1);  // inward: −y for the left foot
-    const Scalar tx = dribbling_ ? (sw == d.front ? d.stagger_m : -d.stagger_m) : Scalar(0);
-    const Scalar ty = dribbling_ ? in * d.narrow_m : Scalar(0);
-    const Scalar step = d.offset_rate_m_s * dt;
-    Offset& o = dribble_offset_[index(sw)];
-    o.x += legkit::detail::clamp(tx - o.x, -step, step);
-    o.y += legkit::detail::clamp(ty - o.y, -step, step);
-  }
-
   /// The support sole now and the coming support soles (WeightShiftInput),
   /// from the running plan and the queue (footstep mode) or the running plan.
   void landings(WeightShiftInput<Scalar>& in, const Scalar& dt, const Scalar& u) const noexcept {
@@ -629,8 +596,8 @@ class Walker {
     }
     hold_step_ = so.hold_step;
     shift += so.torso_shift_m;
-    update_dribble(dt, walking);
-    shift.x() += lean_;
+    dribbling_.update(dt, walking, clock_.swing_side());
+    shift.x() += dribbling_.lean();
     f.torso_shift_m = shift;
     // Feet: neutral place + oscillators + lift + height, minus the torso's shift.
     Joints q = robot_.stance();
@@ -641,8 +608,8 @@ class Walker {
       ft.p_TorsoSole = (s == Side::left ? nl : nr);
       ft.p_TorsoSole.y() += out * params_.stance_widening_m;
       ft.p_TorsoSole.x() -= params_.torso_offset_x_m;
-      ft.p_TorsoSole.x() += dribble_offset_[k].x;
-      ft.p_TorsoSole.y() += dribble_offset_[k].y;
+      ft.p_TorsoSole.x() += dribbling_.offset(s).x;
+      ft.p_TorsoSole.y() += dribbling_.offset(s).y;
       if (walking) {
         const LegPhase<Scalar> p = clock_.leg(s);
         const Offset o = offset(p, u);
@@ -724,10 +691,7 @@ class Walker {
   StepSource source_ = StepSource::command;
   Footstep<Scalar> placement_{};
   std::uint32_t footstep_id_ = 0;
-  bool dribbling_ = false;
-  DribbleParams<Scalar> dribble_{};
-  std::array<Offset, 2> dribble_offset_{};
-  Scalar lean_ = Scalar(0);
+  Dribbling<Scalar> dribbling_{};
 };
 
 }  // namespace legkit::gait
