@@ -88,6 +88,7 @@
 #include "legkit/gait/stance.hpp"
 #include "legkit/gait/stabilizer.hpp"
 #include "legkit/gait/step_plan.hpp"
+#include "legkit/gait/step_sync.hpp"
 #include "legkit/gait/turn.hpp"
 #include "legkit/gait/walker.hpp"
 #include "legkit/gait/walker_params.hpp"

@@ -10,6 +10,7 @@
 #include "legkit/gait/motion_queue.hpp"
 #include "legkit/gait/walker_params.hpp"
 #include "legkit/gait/odometry.hpp"
+#include "legkit/gait/step_sync.hpp"
 #include "legkit/gait/walker_policies.hpp"
 #include "legkit/limit/speed_limiter.hpp"
 
@@ -165,13 +166,10 @@ class Walker {
     stop_requested_ = start_pending_ = false;
     have_time_ = false;
     t_prev_ = 0.0;
-    timing_ = {};
-    swing_lifted_ = false;
+    sync_.reset();
     hold_step_ = false;
     start_offsets_ = {};
     odometry_ = {};
-    missed_ = {};
-    degraded_ = {};
     report_command_ = PolicyStatus::ok;
     report_limiter_ = PolicyStatus::ok;
     clipped_ = false;
@@ -239,9 +237,9 @@ class Walker {
     f.step_progress = clock_.step_progress();
     f.step = steps_;
     f.plan = plan_;
-    f.timing = timing_;
+    f.timing = sync_.timing();
     f.odometry = odometry_;
-    f.report.contact_degraded = degraded_;
+    f.report.contact_degraded = sync_.degraded();
     f.source = source_;
     f.footsteps_queued = motions_.footsteps().size();
     events_ = nullptr;
@@ -313,8 +311,7 @@ class Walker {
     start_pending_ = false;
     clock_.reset(Side::left);
     start_offsets_ = {};
-    swing_lifted_ = false;
-    timing_ = {};
+    sync_.begin();
     ramp_step_ = 0;
     next_plan();
     emit(event(WalkerEventKind::started, t));
@@ -369,54 +366,13 @@ class Walker {
     plan_.turn_rad = p.turn_rad;
   }
 
-  /// Step synchronisation (thesis §6.2) and the step boundary. Time beyond
-  /// the boundary (a frame rarely ends exactly on it, and an impact ends the
-  /// step when it happens) runs on in the next step, so the trajectories do not
-  /// depend on the frame rate.
+  /// Step synchronisation (thesis §6.2, step_sync.hpp), then the step boundary.
   void step_logic(double t, Scalar dt, const ContactUpdate<Scalar>& contact) noexcept {
-    const std::size_t sw = index(clock_.swing_side());
     const bool sync = P::Contact::senses && params_.synchronise;
-    const Scalar rate = PhaseClock<Scalar>::tick_rate(params_.steps_per_s);
-    const Scalar end = ticks_per_step<Scalar>;
-    const Scalar ticks_before = clock_.step_ticks();
-    const bool was_at_end = clock_.at_end();
-    Scalar carry = was_at_end ? Scalar(0) : std::max(Scalar(0), dt - (end - ticks_before) / rate);
-    clock_.advance(dt, params_.steps_per_s);
-    if (!contact.loaded[sw]) swing_lifted_ = true;
-    const bool wait = sync && !degraded_[sw];
-    if (sync && swing_lifted_ && contact.event[sw].kind == ContactEventKind::touchdown && !was_at_end) {
-      // The impact's place in the step, from its interpolated time.
-      const Scalar since = std::max(Scalar(0), Scalar(t - contact.event[sw].time_s));
-      const Scalar at = std::min(end, std::max(ticks_before, ticks_before + dt * rate - since * rate));
-      impact_error_s_ = (at - end) / rate;
-      degraded_[sw] = false;  // its contact works again
-      if (at >= end * (Scalar(1) - params_.sync_window)) {
-        impact_ = ImpactTiming::on_time;
-        clock_.end_step();
-        carry = std::min(dt, since);
-      } else {
-        impact_ = ImpactTiming::early;
-      }
-    }
-    if (!clock_.at_end()) return;
-    if (wait && (!contact.loaded[sw] || hold_step_)) {
-      timing_.waited_s = timing_.waiting ? timing_.waited_s + dt - carry : carry;
-      timing_.waiting = true;
-      if (timing_.waited_s < params_.max_wait / params_.steps_per_s) return;  // late: keep waiting
-      impact_ = ImpactTiming::missed;
-      impact_error_s_ = timing_.waited_s;
-      carry = Scalar(0);
-    } else if (timing_.waiting) {
-      impact_ = ImpactTiming::late;
-      degraded_[sw] = false;
-      impact_error_s_ = timing_.waited_s + dt;
-      carry = Scalar(0);
-    } else if (!sync) {
-      impact_ = ImpactTiming::none;
-      impact_error_s_ = Scalar(0);
-    }
+    const typename StepSync<Scalar>::Advance a = sync_.advance(clock_, t, dt, contact, sync, hold_step_, params_);
+    if (!a.step_over) return;
     boundary(t);
-    if (moving() && carry > Scalar(0)) clock_.advance(carry, params_.steps_per_s);
+    if (moving() && a.carry > Scalar(0)) clock_.advance(a.carry, params_.steps_per_s);
   }
 
   void boundary(double t) noexcept {
@@ -425,25 +381,14 @@ class Walker {
     const Odometry<Scalar> F0 = sole(clock_.support_side(), start_offsets_[sup]);
     for (const Side s : {Side::left, Side::right}) start_offsets_[index(s)] = offset(clock_.leg(s), Scalar(1));
     odometry_ = odometry_.then(torso_motion(F0, sole(clock_.support_side(), start_offsets_[sup])));
-    // A foot whose impacts keep missing has a failed contact: stop waiting for it.
-    std::uint32_t& missed = missed_[index(swung)];
-    missed = impact_ == ImpactTiming::missed ? missed + 1 : 0;
-    if (missed >= params_.missed_impacts_to_degrade && params_.missed_impacts_to_degrade > 0) degraded_[index(swung)] = true;
-    timing_.last = impact_;
-    timing_.last_error_s = impact_error_s_;
-    timing_.last_side = swung;
-    timing_.waiting = false;
-    timing_.waited_s = Scalar(0);
-    impact_ = ImpactTiming::none;
-    impact_error_s_ = Scalar(0);
-    swing_lifted_ = false;
+    sync_.complete(swung, params_.missed_impacts_to_degrade);
     Event done = event(WalkerEventKind::step_completed, t);
     done.side = swung;
     done.source = source_;
     done.placement = placement_;
     done.footstep_id = footstep_id_;
-    done.timing = timing_.last;
-    done.impact_error_s = timing_.last_error_s;
+    done.timing = sync_.timing().last;
+    done.impact_error_s = sync_.timing().last_error_s;
     ++steps_;
     const bool stand = closing_step_ || (stop_requested_ && at_neutral());
     if (stop_requested_ && !stand) {
@@ -585,7 +530,7 @@ class Walker {
     si.left = clock_.leg(Side::left);
     si.right = clock_.leg(Side::right);
     si.plan = plan_;
-    si.timing = timing_;
+    si.timing = sync_.timing();
     si.steps_per_s = params_.steps_per_s;
     si.tilt_rad = tilt_;
     StabilizerOutput<Scalar> so;
@@ -673,14 +618,10 @@ class Walker {
   bool stop_requested_ = false, start_pending_ = false, closing_step_ = false;
   bool have_time_ = false;
   double t_prev_ = 0.0;
-  StepTiming<Scalar> timing_{};
-  ImpactTiming impact_ = ImpactTiming::none;
-  Scalar impact_error_s_ = Scalar(0);
-  bool swing_lifted_ = false, hold_step_ = false;
+  StepSync<Scalar> sync_{};  ///< impacts, waits, failed contacts (step_sync.hpp)
+  bool hold_step_ = false;
   std::array<Offset, 2> start_offsets_{};
   Odometry<Scalar> odometry_{};
-  std::array<std::uint32_t, 2> missed_{};
-  std::array<bool, 2> degraded_{};
   PolicyStatus report_command_ = PolicyStatus::ok, report_limiter_ = PolicyStatus::ok;
   bool clipped_ = false;
   Joints q_ = Joints::Zero();
