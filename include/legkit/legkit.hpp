@@ -76,6 +76,7 @@
 #include "legkit/gait/dribble.hpp"
 #include "legkit/gait/events.hpp"
 #include "legkit/gait/footstep.hpp"
+#include "legkit/gait/frame_clock.hpp"
 #include "legkit/gait/height.hpp"
 #include "legkit/gait/kick.hpp"
 #include "legkit/gait/lateral.hpp"

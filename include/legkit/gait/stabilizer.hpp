@@ -8,6 +8,7 @@
 #include "legkit/gait/events.hpp"
 #include "legkit/gait/phase_clock.hpp"
 #include "legkit/gait/step_plan.hpp"
+#include "legkit/gait/walker_robot.hpp"
 #include "legkit/sensors/foot_contact.hpp"
 #include "legkit/sensors/readings.hpp"
 
@@ -103,3 +104,35 @@ template <class Scalar_> struct NoStabilizer {
 static_assert(Stabilizer<NoStabilizer<double>>);
 
 }  // namespace legkit::gait
+
+// The walker's use of a stabiliser's output (walker.hpp).
+namespace legkit::detail {
+
+/// Every correction of a stabiliser's output finite (the walker drops it otherwise).
+template <class Scalar_> [[nodiscard]] bool all_finite(const gait::StabilizerOutput<Scalar_>& so) noexcept {
+  bool ok = legkit::detail::all_finite(so.torso_shift_m);
+  for (const gait::LegCorrection<Scalar_>& c : so.leg)
+    ok = ok && legkit::detail::all_finite(c.p_sole_m) && legkit::detail::is_finite(c.yaw_rad) &&
+         legkit::detail::is_finite(c.hip_roll_rad) && legkit::detail::is_finite(c.ankle_roll_rad) &&
+         legkit::detail::is_finite(c.hip_pitch_rad) && legkit::detail::is_finite(c.ankle_pitch_rad) &&
+         legkit::detail::is_finite(c.shoulder_pitch_rad) && legkit::detail::is_finite(c.shoulder_roll_rad);
+  return ok;
+}
+
+/// A leg's joint turns added to the whole-body q after its IK, each through
+/// its joint's role (robot adaptor, walker_robot.hpp; no such joint: none).
+template <class Scalar_, int Dof>
+void add_turns(Vec<Scalar_, Dof>& q, const gait::LegJointRoles<Scalar_>& roles,
+               const gait::LegCorrection<Scalar_>& c) noexcept {
+  const auto add = [&q](const gait::JointRole<Scalar_>& role, const Scalar_& angle) {
+    if (role.index >= 0 && role.index < Dof && angle != Scalar_(0)) q(role.index) += role.sign * angle;
+  };
+  add(roles.hip_roll, c.hip_roll_rad);
+  add(roles.ankle_roll, c.ankle_roll_rad);
+  add(roles.hip_pitch, c.hip_pitch_rad);
+  add(roles.ankle_pitch, c.ankle_pitch_rad);
+  add(roles.shoulder_pitch, c.shoulder_pitch_rad);
+  add(roles.shoulder_roll, c.shoulder_roll_rad);
+}
+
+}  // namespace legkit::detail

@@ -7,6 +7,7 @@
 
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/gait/dribble.hpp"
+#include "legkit/gait/frame_clock.hpp"
 #include "legkit/gait/motion_queue.hpp"
 #include "legkit/gait/walker_params.hpp"
 #include "legkit/gait/odometry.hpp"
@@ -14,7 +15,6 @@
 #include "legkit/gait/walker_policies.hpp"
 #include "legkit/limit/speed_limiter.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -164,8 +164,7 @@ class Walker {
     ramp_step_ = 0;
     steps_ = 0;
     stop_requested_ = start_pending_ = false;
-    have_time_ = false;
-    t_prev_ = 0.0;
+    frames_.reset();
     sync_.reset();
     hold_step_ = false;
     start_offsets_ = {};
@@ -196,8 +195,8 @@ class Walker {
     Frame f;
     events_ = &f;
     f.report.config_valid = valid_;
-    const Scalar dt = frame_time(sensors.time_s, f.report.time);
-    const double t = t_prev_;
+    const Scalar dt = frames_.dt(sensors.time_s, params_.max_frame_dt_s, f.report.time);
+    const double t = frames_.time_s();
     ImuReading<Scalar> imu = sensors.imu;
     const Vec<Scalar, 2> tilt = parts_.attitude.update(dt, sensors.imu);
     imu.roll_rad = tilt(0);
@@ -269,29 +268,6 @@ class Walker {
 
   [[nodiscard]] bool moving() const noexcept {
     return state_ == WalkerState::starting || state_ == WalkerState::walking || state_ == WalkerState::stopping;
-  }
-
-  /// dt since the last frame; bad times advance nothing and are reported.
-  Scalar frame_time(double t, FrameTime& report) noexcept {
-    if (!std::isfinite(t)) {
-      report = FrameTime::nonfinite;
-      return Scalar(0);
-    }
-    if (!have_time_) {
-      have_time_ = true;
-      t_prev_ = t;
-      report = FrameTime::first;
-      return Scalar(0);
-    }
-    const double dt = t - t_prev_;
-    if (!(dt > 0.0)) {
-      report = FrameTime::not_increasing;
-      return Scalar(0);
-    }
-    t_prev_ = t;
-    const double max_dt = static_cast<double>(params_.max_frame_dt_s);
-    report = dt > max_dt ? FrameTime::too_large : FrameTime::ok;
-    return static_cast<Scalar>(dt > max_dt ? max_dt : dt);
   }
 
   Event event(WalkerEventKind kind, double t) const noexcept {
@@ -535,7 +511,7 @@ class Walker {
     si.tilt_rad = tilt_;
     StabilizerOutput<Scalar> so;
     parts_.stabilizer.update(si, so);
-    if (!finite(so)) {
+    if (!legkit::detail::all_finite(so)) {
       so = StabilizerOutput<Scalar>{};
       f.report.stabilizer_nonfinite = true;
     }
@@ -569,41 +545,11 @@ class Walker {
       ft.yaw_rad += so.leg[k].yaw_rad;
       f.feet[k] = ft;
       f.report.ik[k] = robot_.solve_leg(s, ft, q);
-      const LegJointRoles<Scalar> roles = robot_.roles(s);
-      add(q, roles.hip_roll, so.leg[k].hip_roll_rad);
-      add(q, roles.ankle_roll, so.leg[k].ankle_roll_rad);
-      add(q, roles.hip_pitch, so.leg[k].hip_pitch_rad);
-      add(q, roles.ankle_pitch, so.leg[k].ankle_pitch_rad);
-      add(q, roles.shoulder_pitch, so.leg[k].shoulder_pitch_rad);
-      add(q, roles.shoulder_roll, so.leg[k].shoulder_roll_rad);
+      legkit::detail::add_turns(q, robot_.roles(s), so.leg[k]);  // the stabiliser's joint turns (stabilizer.hpp)
     }
-    // Every target finite and inside its limits.
-    const Joints& lo = robot_.lower();
-    const Joints& hi = robot_.upper();
-    std::uint8_t clamped = 0;
-    for (int j = 0; j < R::dof; ++j) {
-      Scalar v = q(j);
-      if (!legkit::detail::is_finite(v)) v = q_(j);
-      const Scalar c = legkit::detail::clamp(v, lo(j), hi(j));
-      if (c != q(j)) ++clamped;
-      q(j) = c;
-    }
-    f.report.joints_clamped = clamped;
+    f.report.joints_clamped = legkit::detail::clamp_joints(q, q_, robot_.lower(), robot_.upper());  // walker_robot.hpp
     q_ = q;
     f.q = q;
-  }
-
-  static void add(Joints& q, const JointRole<Scalar>& role, const Scalar& angle) noexcept {
-    if (role.index >= 0 && role.index < R::dof && angle != Scalar(0)) q(role.index) += role.sign * angle;
-  }
-  static bool finite(const StabilizerOutput<Scalar>& so) noexcept {
-    bool ok = legkit::detail::all_finite(so.torso_shift_m);
-    for (const LegCorrection<Scalar>& c : so.leg)
-      ok = ok && legkit::detail::all_finite(c.p_sole_m) && legkit::detail::is_finite(c.yaw_rad) &&
-           legkit::detail::is_finite(c.hip_roll_rad) && legkit::detail::is_finite(c.ankle_roll_rad) &&
-           legkit::detail::is_finite(c.hip_pitch_rad) && legkit::detail::is_finite(c.ankle_pitch_rad) &&
-           legkit::detail::is_finite(c.shoulder_pitch_rad) && legkit::detail::is_finite(c.shoulder_roll_rad);
-    return ok;
   }
 
   R robot_;
@@ -616,8 +562,7 @@ class Walker {
   Scalar scale_ = Scalar(0);
   std::uint32_t ramp_step_ = 0, steps_ = 0;
   bool stop_requested_ = false, start_pending_ = false, closing_step_ = false;
-  bool have_time_ = false;
-  double t_prev_ = 0.0;
+  FrameClock<Scalar> frames_{};  ///< the frames' times (frame_clock.hpp)
   StepSync<Scalar> sync_{};  ///< impacts, waits, failed contacts (step_sync.hpp)
   bool hold_step_ = false;
   std::array<Offset, 2> start_offsets_{};

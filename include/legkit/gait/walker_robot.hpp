@@ -9,6 +9,8 @@
 #include "legkit/ik/leg_ik_result.hpp"
 
 #include <concepts>
+#include <cstdint>
+#include <type_traits>
 
 namespace legkit::gait {
 
@@ -64,3 +66,24 @@ concept WalkerRobot = requires(R r, const R cr, Side side, const FootTarget<type
 };
 
 }  // namespace legkit::gait
+
+namespace legkit::detail {
+
+/// Every joint target finite and inside [lower, upper]: a non-finite one
+/// takes hold's value (the last frame's) first. Returns how many changed.
+template <class Scalar_, int Dof>
+std::uint8_t clamp_joints(Vec<Scalar_, Dof>& q, const std::type_identity_t<Vec<Scalar_, Dof>>& hold,
+                          const std::type_identity_t<Vec<Scalar_, Dof>>& lower,
+                          const std::type_identity_t<Vec<Scalar_, Dof>>& upper) noexcept {
+  std::uint8_t clamped = 0;
+  for (int j = 0; j < Dof; ++j) {
+    Scalar_ v = q(j);
+    if (!legkit::detail::is_finite(v)) v = hold(j);
+    const Scalar_ c = legkit::detail::clamp(v, lower(j), upper(j));
+    if (c != q(j)) ++clamped;
+    q(j) = c;
+  }
+  return clamped;
+}
+
+}  // namespace legkit::detail
