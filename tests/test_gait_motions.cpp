@@ -28,6 +28,12 @@ template struct legkit::gait::QueuedStep<double>;
 template struct legkit::gait::PositioningResult<float>;
 template struct legkit::gait::DribbleParams<float>;
 template struct legkit::gait::DribbleParams<double>;
+template class legkit::gait::Dribbling<float>;
+template class legkit::gait::Dribbling<double>;
+template class legkit::gait::MotionQueue<float, 4>;
+template class legkit::gait::MotionQueue<double>;
+template struct legkit::gait::KickGeometry<float>;
+template struct legkit::gait::ServedStep<double>;
 template class legkit::gait::Walker<fumanoid::WalkAdaptor<float>, legkit::gait::DefaultPolicies<float>, 4, 4>;
 
 namespace {

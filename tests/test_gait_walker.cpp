@@ -32,6 +32,10 @@ template struct legkit::gait::SensedContact<float>;
 template struct legkit::gait::NoStabilizer<float>;
 template struct legkit::gait::StabilizerOutput<float>;
 template struct legkit::gait::StabilizerInput<double>;
+template class legkit::gait::StepSync<float>;
+template class legkit::gait::StepSync<double>;
+template class legkit::gait::FrameClock<float>;
+template class legkit::gait::FrameClock<double>;
 
 namespace {
 
