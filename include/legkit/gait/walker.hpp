@@ -7,12 +7,14 @@
 
 #include "legkit/filter/command_filter.hpp"
 #include "legkit/gait/dribble.hpp"
+#include "legkit/gait/frame_clock.hpp"
+#include "legkit/gait/motion_queue.hpp"
 #include "legkit/gait/walker_params.hpp"
 #include "legkit/gait/odometry.hpp"
+#include "legkit/gait/step_sync.hpp"
 #include "legkit/gait/walker_policies.hpp"
 #include "legkit/limit/speed_limiter.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -67,8 +69,7 @@ class Walker {
   /// Finish the current step, then one closing step to the stance (thesis §6.1.3).
   void stop() noexcept {
     if (state_ == WalkerState::starting || state_ == WalkerState::walking) stop_requested_ = true;
-    queue_.clear();
-    footstep_mode_ = false;
+    motions_.clear();
   }
 
   // ---- motions from walking (thesis §7) --------------------------------------
@@ -81,14 +82,9 @@ class Walker {
   /// returned, nothing queued): non-finite, closing the feet, beyond the reach,
   /// queue full, fallen, invalid parameters.
   FootstepStatus push_footstep(const Footstep<Scalar>& step) noexcept {
-    const FootstepStatus c = check_footstep(step);
-    if (c != FootstepStatus::ok) return c;
-    if (!params_.footsteps.reachable(step)) return FootstepStatus::out_of_reach;
-    if (!queue_.push({step, StepSource::footstep, false, next_id_})) return FootstepStatus::queue_full;
-    ++next_id_;
-    footstep_mode_ = true;
-    if (state_ == WalkerState::standing) start();
-    return FootstepStatus::ok;
+    const FootstepStatus s = motions_.push(step, gate(), params_.footsteps);
+    if (s == FootstepStatus::ok && state_ == WalkerState::standing) start();
+    return s;
   }
 
   /// Positioning step: one exact step (the swing foot's placement relative to
@@ -97,28 +93,12 @@ class Walker {
   /// (status clamped, the step says where), then the speed is zero and the
   /// walker stands. Replaces queued footsteps; starts the walk if standing.
   PositioningResult<Scalar> positioning_step(const Scalar& x_m, const Scalar& y_m, const Scalar& yaw_rad) noexcept {
-    PositioningResult<Scalar> r;
-    const Side side = y_m > Scalar(0)     ? Side::left
-                      : y_m < Scalar(0)   ? Side::right
-                      : yaw_rad > Scalar(0) ? Side::left
-                      : yaw_rad < Scalar(0) ? Side::right
-                                            : next_swing();
-    r.step = {side, x_m, y_m, yaw_rad};
-    if (state_ == WalkerState::fallen) r.status = FootstepStatus::fallen;
-    else if (!valid_ || !params_.footsteps.valid()) r.status = FootstepStatus::invalid_config;
-    else if (!params_.footsteps.finite(r.step)) r.status = FootstepStatus::nonfinite;
-    if (r.status != FootstepStatus::ok) return r;
-    bool clamped = false;
-    r.step = params_.footsteps.clamp(r.step, clamped);  // inward parts (legs crossing) become 0
-    r.status = check_footstep(r.step);
-    if (r.status != FootstepStatus::ok) return r;
-    queue_.clear();
-    footstep_mode_ = false;
-    queue_.push({r.step, StepSource::positioning, true, next_id_++});
+    const PositioningResult<Scalar> r =
+        motions_.positioning(x_m, y_m, yaw_rad, next_swing(), gate(), params_.footsteps);
+    if (!r.accepted()) return r;
     parts_.filter.reset();  // the speed is zero after the step
     stop_requested_ = false;
     if (state_ == WalkerState::standing) start();
-    r.status = clamped ? FootstepStatus::clamped : FootstepStatus::ok;
     return r;
   }
 
@@ -128,44 +108,10 @@ class Walker {
   /// max_forward_m); if the kicking foot swings next, one step at the running
   /// step's length comes first. The walk goes on with the command afterwards.
   KickResult<Scalar> kick(const KickRequest<Scalar>& req) noexcept {
-    KickResult<Scalar> k;
-    const FootstepParams<Scalar>& fp = params_.footsteps;
-    const KickParams<Scalar>& kp = params_.kick;
-    k.foot = req.foot == KickFoot::left    ? Side::left
-             : req.foot == KickFoot::right ? Side::right
-             : req.ball_y_m < Scalar(0)    ? Side::right
-                                           : Side::left;
-    if (state_ == WalkerState::fallen) return refuse(k, KickStatus::fallen);
-    if (!valid_ || !fp.valid() || !kp.valid()) return refuse(k, KickStatus::invalid_config);
-    if (!legkit::detail::is_finite(req.ball_x_m) || !legkit::detail::is_finite(req.ball_y_m))
-      return refuse(k, KickStatus::nonfinite);
-    if (state_ != WalkerState::walking || stop_requested_) return refuse(k, KickStatus::not_walking);
-    if (!queue_.empty() || footstep_mode_) return refuse(k, KickStatus::busy);
-    const Side kf = k.foot, other = kf == Side::left ? Side::right : Side::left;
-    const Odometry<Scalar> nk = sole(kf, Offset{});
-    if (std::abs(req.ball_y_m - nk.y) > kp.lateral_window_m) return refuse(k, KickStatus::lateral);
-    // The torso's advance until the kick step's mid-swing, from the oscillators'
-    // step ends (a foot lands at +s/2 and leaves at −s/2 of its step's length s).
-    const Scalar s = legkit::detail::clamp(plan_.length_m, -fp.max_backward_m, fp.max_forward_m);
-    const Scalar s_max = fp.max_forward_m;
-    const Side sw = clock_.swing_side();
-    Scalar ahead = offset(clock_.leg(sw == Side::left ? Side::right : Side::left), clock_.step_progress()).x +
-                   plan_.length_m / Scalar(2);
-    const bool extra = sw != kf;  // the kicking foot would swing next: one step first
-    if (extra) ahead += s;
-    // Approach step a, kick step s_max: the torso advances s/2 + a/2, then
-    // a/4 + s_max/4 to mid-swing, where the kicking foot is (s_max − a)/4
-    // ahead of its neutral place. Contact there gives a linear equation in a.
-    const Scalar a = Scalar(2) * (req.ball_x_m - ahead - s / Scalar(2) - s_max / Scalar(2) - nk.x - kp.contact_x_m);
-    k.approach_m = a;
-    if (a > s_max) return refuse(k, KickStatus::too_far);
-    if (a < kp.min_approach_m || a < -fp.max_backward_m) return refuse(k, KickStatus::too_close);
-    if (extra) queue_.push({{kf, s, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
-    queue_.push({{other, a, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
-    queue_.push({{kf, s_max, Scalar(0), Scalar(0)}, StepSource::kick, false, next_id_++});
-    k.steps = extra ? 3u : 2u;
-    k.status = KickStatus::accepted;
-    return k;
+    const Side sw = clock_.swing_side(), sup = sw == Side::left ? Side::right : Side::left;
+    const KickGeometry<Scalar> now{sw, plan_.length_m, offset(clock_.leg(sup), clock_.step_progress()).x,
+                                   {sole(Side::left, Offset{}), sole(Side::right, Offset{})}};
+    return motions_.kick(req, gate(), params_.footsteps, params_.kick, now);
   }
 
   /// Ortho-dribbling (thesis §7, dribble.hpp): from now on the feet move to
@@ -173,23 +119,16 @@ class Walker {
   /// the front foot, and the commands are limited to the dribbling speeds
   /// (from the next step). Calling it again changes the parameters.
   DribbleStatus dribble(const DribbleParams<Scalar>& p) noexcept {
-    if (state_ == WalkerState::fallen) return DribbleStatus::fallen;
-    if (!p.valid()) return DribbleStatus::invalid_config;
-    dribble_ = p;
-    dribbling_ = true;
-    return DribbleStatus::ok;
+    return dribbling_.start(p, state_ == WalkerState::fallen);
   }
   /// Back to the normal stance: the offsets blend out over the next swings.
-  void stop_dribble() noexcept { dribbling_ = false; }
-  [[nodiscard]] bool dribbling() const noexcept { return dribbling_; }
+  void stop_dribble() noexcept { dribbling_.stop(); }
+  [[nodiscard]] bool dribbling() const noexcept { return dribbling_.active(); }
 
   /// Drops every queued step and leaves footstep mode (the command walks again).
-  void clear_footsteps() noexcept {
-    queue_.clear();
-    footstep_mode_ = false;
-  }
-  [[nodiscard]] const FootstepQueue<Scalar, Queue>& footsteps() const noexcept { return queue_; }
-  [[nodiscard]] bool footstep_mode() const noexcept { return footstep_mode_; }
+  void clear_footsteps() noexcept { motions_.clear(); }
+  [[nodiscard]] const FootstepQueue<Scalar, Queue>& footsteps() const noexcept { return motions_.footsteps(); }
+  [[nodiscard]] bool footstep_mode() const noexcept { return motions_.footstep_mode(); }
 
   /// The placement (footstep.hpp) a plan gives the swing foot of a step, from
   /// the oscillators' ends of the step.
@@ -225,15 +164,11 @@ class Walker {
     ramp_step_ = 0;
     steps_ = 0;
     stop_requested_ = start_pending_ = false;
-    have_time_ = false;
-    t_prev_ = 0.0;
-    timing_ = {};
-    swing_lifted_ = false;
+    frames_.reset();
+    sync_.reset();
     hold_step_ = false;
     start_offsets_ = {};
     odometry_ = {};
-    missed_ = {};
-    degraded_ = {};
     report_command_ = PolicyStatus::ok;
     report_limiter_ = PolicyStatus::ok;
     clipped_ = false;
@@ -245,15 +180,11 @@ class Walker {
     parts_.fall.reset();
     tilt_.setZero();
     q_ = robot_.stance();
-    queue_.clear();
-    footstep_mode_ = false;
+    motions_.reset();
     source_ = StepSource::command;
     placement_ = {};
     footstep_id_ = 0;
-    next_id_ = 1;
-    dribbling_ = false;
-    dribble_offset_ = {};
-    lean_ = Scalar(0);
+    dribbling_.reset();
   }
 
   EventListeners<Scalar, Listeners>& listeners() noexcept { return listeners_; }
@@ -264,8 +195,8 @@ class Walker {
     Frame f;
     events_ = &f;
     f.report.config_valid = valid_;
-    const Scalar dt = frame_time(sensors.time_s, f.report.time);
-    const double t = t_prev_;
+    const Scalar dt = frames_.dt(sensors.time_s, params_.max_frame_dt_s, f.report.time);
+    const double t = frames_.time_s();
     ImuReading<Scalar> imu = sensors.imu;
     const Vec<Scalar, 2> tilt = parts_.attitude.update(dt, sensors.imu);
     imu.roll_rad = tilt(0);
@@ -305,11 +236,11 @@ class Walker {
     f.step_progress = clock_.step_progress();
     f.step = steps_;
     f.plan = plan_;
-    f.timing = timing_;
+    f.timing = sync_.timing();
     f.odometry = odometry_;
-    f.report.contact_degraded = degraded_;
+    f.report.contact_degraded = sync_.degraded();
     f.source = source_;
-    f.footsteps_queued = queue_.size();
+    f.footsteps_queued = motions_.footsteps().size();
     events_ = nullptr;
     return f;
   }
@@ -339,29 +270,6 @@ class Walker {
     return state_ == WalkerState::starting || state_ == WalkerState::walking || state_ == WalkerState::stopping;
   }
 
-  /// dt since the last frame; bad times advance nothing and are reported.
-  Scalar frame_time(double t, FrameTime& report) noexcept {
-    if (!std::isfinite(t)) {
-      report = FrameTime::nonfinite;
-      return Scalar(0);
-    }
-    if (!have_time_) {
-      have_time_ = true;
-      t_prev_ = t;
-      report = FrameTime::first;
-      return Scalar(0);
-    }
-    const double dt = t - t_prev_;
-    if (!(dt > 0.0)) {
-      report = FrameTime::not_increasing;
-      return Scalar(0);
-    }
-    t_prev_ = t;
-    const double max_dt = static_cast<double>(params_.max_frame_dt_s);
-    report = dt > max_dt ? FrameTime::too_large : FrameTime::ok;
-    return static_cast<Scalar>(dt > max_dt ? max_dt : dt);
-  }
-
   Event event(WalkerEventKind kind, double t) const noexcept {
     Event e;
     e.kind = kind;
@@ -379,8 +287,7 @@ class Walker {
     start_pending_ = false;
     clock_.reset(Side::left);
     start_offsets_ = {};
-    swing_lifted_ = false;
-    timing_ = {};
+    sync_.begin();
     ramp_step_ = 0;
     next_plan();
     emit(event(WalkerEventKind::started, t));
@@ -412,72 +319,36 @@ class Walker {
     }
     scale_ = Scalar(1);
     plan_.lift_m = params_.lift_m;
-    if (serve_queue()) return;
+    if (const ServedStep<Scalar> queued = motions_.serve(clock_.swing_side(), params_.footsteps); queued.served) {
+      plan_.length_m = queued.plan.length_m;
+      plan_.width_m = queued.plan.width_m;
+      plan_.turn_rad = queued.plan.turn_rad;
+      source_ = queued.source;
+      footstep_id_ = queued.id;
+      if (queued.then_stand) stop_requested_ = true;
+      if (queued.closes) {  // this step closes to the stance
+        state_ = WalkerState::stopping;
+        closing_step_ = true;
+      }
+      return;
+    }
     LimitedCommand<Scalar> lc = parts_.limiter.limit(parts_.filter.value());
     report_limiter_ = lc.status;
-    clipped_ = lc.clipped();
-    if (dribbling_) {  // the lower speed limits of ortho-dribbling
-      const Scalar lim[3] = {dribble_.max_vx, dribble_.max_vy, dribble_.max_turn};
-      for (int i = 0; i < 3; ++i) {
-        const Scalar c = legkit::detail::clamp(lc.command(i), -lim[i], lim[i]);
-        clipped_ = clipped_ || c != lc.command(i);
-        lc.command(i) = c;
-      }
-    }
+    const bool slower = dribbling_.limit(lc.command);  // the lower speed limits of ortho-dribbling
+    clipped_ = lc.clipped() || slower;
     const StepPlan<Scalar> p = StepPlan<Scalar>::from_command(lc.command, params_.steps_per_s);
     plan_.length_m = p.length_m;
     plan_.width_m = p.width_m;
     plan_.turn_rad = p.turn_rad;
   }
 
-  /// Step synchronisation (thesis §6.2) and the step boundary. Time beyond
-  /// the boundary (a frame rarely ends exactly on it, and an impact ends the
-  /// step when it happens) runs on in the next step, so the trajectories do not
-  /// depend on the frame rate.
+  /// Step synchronisation (thesis §6.2, step_sync.hpp), then the step boundary.
   void step_logic(double t, Scalar dt, const ContactUpdate<Scalar>& contact) noexcept {
-    const std::size_t sw = index(clock_.swing_side());
     const bool sync = P::Contact::senses && params_.synchronise;
-    const Scalar rate = PhaseClock<Scalar>::tick_rate(params_.steps_per_s);
-    const Scalar end = ticks_per_step<Scalar>;
-    const Scalar ticks_before = clock_.step_ticks();
-    const bool was_at_end = clock_.at_end();
-    Scalar carry = was_at_end ? Scalar(0) : std::max(Scalar(0), dt - (end - ticks_before) / rate);
-    clock_.advance(dt, params_.steps_per_s);
-    if (!contact.loaded[sw]) swing_lifted_ = true;
-    const bool wait = sync && !degraded_[sw];
-    if (sync && swing_lifted_ && contact.event[sw].kind == ContactEventKind::touchdown && !was_at_end) {
-      // The impact's place in the step, from its interpolated time.
-      const Scalar since = std::max(Scalar(0), Scalar(t - contact.event[sw].time_s));
-      const Scalar at = std::min(end, std::max(ticks_before, ticks_before + dt * rate - since * rate));
-      impact_error_s_ = (at - end) / rate;
-      degraded_[sw] = false;  // its contact works again
-      if (at >= end * (Scalar(1) - params_.sync_window)) {
-        impact_ = ImpactTiming::on_time;
-        clock_.end_step();
-        carry = std::min(dt, since);
-      } else {
-        impact_ = ImpactTiming::early;
-      }
-    }
-    if (!clock_.at_end()) return;
-    if (wait && (!contact.loaded[sw] || hold_step_)) {
-      timing_.waited_s = timing_.waiting ? timing_.waited_s + dt - carry : carry;
-      timing_.waiting = true;
-      if (timing_.waited_s < params_.max_wait / params_.steps_per_s) return;  // late: keep waiting
-      impact_ = ImpactTiming::missed;
-      impact_error_s_ = timing_.waited_s;
-      carry = Scalar(0);
-    } else if (timing_.waiting) {
-      impact_ = ImpactTiming::late;
-      degraded_[sw] = false;
-      impact_error_s_ = timing_.waited_s + dt;
-      carry = Scalar(0);
-    } else if (!sync) {
-      impact_ = ImpactTiming::none;
-      impact_error_s_ = Scalar(0);
-    }
+    const typename StepSync<Scalar>::Advance a = sync_.advance(clock_, t, dt, contact, sync, hold_step_, params_);
+    if (!a.step_over) return;
     boundary(t);
-    if (moving() && carry > Scalar(0)) clock_.advance(carry, params_.steps_per_s);
+    if (moving() && a.carry > Scalar(0)) clock_.advance(a.carry, params_.steps_per_s);
   }
 
   void boundary(double t) noexcept {
@@ -486,25 +357,14 @@ class Walker {
     const Odometry<Scalar> F0 = sole(clock_.support_side(), start_offsets_[sup]);
     for (const Side s : {Side::left, Side::right}) start_offsets_[index(s)] = offset(clock_.leg(s), Scalar(1));
     odometry_ = odometry_.then(torso_motion(F0, sole(clock_.support_side(), start_offsets_[sup])));
-    // A foot whose impacts keep missing has a failed contact: stop waiting for it.
-    std::uint32_t& missed = missed_[index(swung)];
-    missed = impact_ == ImpactTiming::missed ? missed + 1 : 0;
-    if (missed >= params_.missed_impacts_to_degrade && params_.missed_impacts_to_degrade > 0) degraded_[index(swung)] = true;
-    timing_.last = impact_;
-    timing_.last_error_s = impact_error_s_;
-    timing_.last_side = swung;
-    timing_.waiting = false;
-    timing_.waited_s = Scalar(0);
-    impact_ = ImpactTiming::none;
-    impact_error_s_ = Scalar(0);
-    swing_lifted_ = false;
+    sync_.complete(swung, params_.missed_impacts_to_degrade);
     Event done = event(WalkerEventKind::step_completed, t);
     done.side = swung;
     done.source = source_;
     done.placement = placement_;
     done.footstep_id = footstep_id_;
-    done.timing = timing_.last;
-    done.impact_error_s = timing_.last_error_s;
+    done.timing = sync_.timing().last;
+    done.impact_error_s = sync_.timing().last_error_s;
     ++steps_;
     const bool stand = closing_step_ || (stop_requested_ && at_neutral());
     if (stop_requested_ && !stand) {
@@ -518,10 +378,10 @@ class Walker {
       scale_ = Scalar(0);
       closing_step_ = false;
       start_offsets_ = {};
-      footstep_mode_ = false;
+      motions_.end_footstep_mode();
       emit(done);
       emit(event(WalkerEventKind::stopped, t));
-      if (!queue_.empty()) start();  // a positioning step asked for while stopping
+      if (!motions_.footsteps().empty()) start();  // a positioning step asked for while stopping
       return;
     }
     clock_.next_step();
@@ -557,86 +417,8 @@ class Walker {
     return params_.slow_start_steps % 2 == 0 ? Side::left : Side::right;  // after the slow start from the left
   }
 
-  /// The checks every footstep request shares.
-  FootstepStatus check_footstep(const Footstep<Scalar>& f) const noexcept {
-    const FootstepParams<Scalar>& fp = params_.footsteps;
-    if (state_ == WalkerState::fallen) return FootstepStatus::fallen;
-    if (!valid_ || !fp.valid()) return FootstepStatus::invalid_config;
-    if (!fp.finite(f) || (f.swing != Side::left && f.swing != Side::right)) return FootstepStatus::nonfinite;
-    if (fp.crosses(f) || !plan_for(f).ok) return FootstepStatus::would_cross;
-    return FootstepStatus::ok;
-  }
-
-  /// The plan whose step ends at footstep f (the inverse of placement() for
-  /// oscillators whose feet land at ±s/2, open by 2w and ±φ: the defaults).
-  /// Not ok when the plan would need the swing leg to close the feet.
-  struct PlanFor {
-    StepPlan<Scalar> plan{};
-    bool ok = true;
-  };
-  [[nodiscard]] PlanFor plan_for(const Footstep<Scalar>& f) const noexcept {
-    PlanFor r;
-    const Scalar phi = f.yaw_rad / Scalar(2);  // the feet open by ±φ, the torso's heading stays midway
-    r.plan.length_m = f.x_m;                   // the feet land at ±s/2
-    Scalar w = f.y_m / Scalar(2);              // the feet open by 2w
-    const Scalar out = f.swing == Side::left ? w : -w;
-    if (out < Scalar(0)) {
-      if (out < -params_.footsteps.cross_tolerance) r.ok = false;
-      w = Scalar(0);
-    }
-    r.plan.width_m = w;
-    r.plan.turn_rad = phi;
-    return r;
-  }
-
-  /// Serves the footstep queue at a step boundary (walking); false: the
-  /// command gives the plan.
-  bool serve_queue() noexcept {
-    if (queue_.empty()) {
-      if (!footstep_mode_) return false;
-      source_ = StepSource::in_place;
-      if (params_.footsteps.empty_queue == EmptyQueue::stand) {
-        state_ = WalkerState::stopping;  // this step closes to the stance
-        closing_step_ = true;
-        footstep_mode_ = false;
-      }
-      return true;
-    }
-    const QueuedStep<Scalar>& q = queue_.front();
-    if (q.step.swing != clock_.swing_side()) {  // the other foot first: a step in place
-      source_ = StepSource::in_place;
-      return true;
-    }
-    const StepPlan<Scalar> p = plan_for(q.step).plan;
-    plan_.length_m = p.length_m;
-    plan_.width_m = p.width_m;
-    plan_.turn_rad = p.turn_rad;
-    source_ = q.source;
-    footstep_id_ = q.id;
-    if (q.then_stand) stop_requested_ = true;
-    queue_.pop();
-    return true;
-  }
-
-  /// Ortho-dribbling's offsets: only the swing foot moves toward its place
-  /// (a foot on the ground does not slide), at most offset_rate_m_s; the lean
-  /// follows lean_fraction of the front foot's offset through a P controller.
-  void update_dribble(const Scalar& dt, bool walking) noexcept {
-    const DribbleParams<Scalar>& d = dribble_;
-    const Scalar front_x = dribble_offset_[index(d.front)].x;
-    const Scalar lean_target = dribbling_ ? d.lean_fraction * front_x : Scalar(0);
-    const Scalar a = std::min(Scalar(1), d.lean_gain_per_s * dt);
-    lean_ += a * (lean_target - lean_);
-    if (!walking) return;
-    const Side sw = clock_.swing_side();
-    const Scalar in = sw == Side::left ? Scalar(-1) : Scalar(1);  // inward: −y for the left foot
-    const Scalar tx = dribbling_ ? (sw == d.front ? d.stagger_m : -d.stagger_m) : Scalar(0);
-    const Scalar ty = dribbling_ ? in * d.narrow_m : Scalar(0);
-    const Scalar step = d.offset_rate_m_s * dt;
-    Offset& o = dribble_offset_[index(sw)];
-    o.x += legkit::detail::clamp(tx - o.x, -step, step);
-    o.y += legkit::detail::clamp(ty - o.y, -step, step);
-  }
+  /// What the motion requests check (motion_queue.hpp).
+  [[nodiscard]] MotionGate gate() const noexcept { return {state_, valid_, stop_requested_}; }
 
   /// The support sole now and the coming support soles (WeightShiftInput),
   /// from the running plan and the queue (footstep mode) or the running plan.
@@ -664,33 +446,13 @@ class Walker {
       land(p, side);
       side = side == Side::left ? Side::right : Side::left;
     };
-    const std::size_t max = WeightShiftInput<Scalar>::max_landings;
     if (stop_requested_) {  // this step, the closing step, standing
       next(StepPlan<Scalar>{});
       in.stops = true;
       return;
     }
-    const bool queued = footstep_mode_ || !queue_.empty();
-    if (!queued) {
-      while (in.n_landing < max) next(plan_);
-      return;
-    }
-    bool stand = footstep_mode_ && params_.footsteps.empty_queue == EmptyQueue::stand;
-    for (std::size_t i = 0; i < queue_.size() && in.n_landing < max; ++i) {
-      next(plan_for(queue_.at(i).step).plan);
-      stand = stand || queue_.at(i).then_stand;
-    }
-    if (stand && in.n_landing < max) {  // the closing step, then standing
-      next(StepPlan<Scalar>{});
-      in.stops = true;
-      return;
-    }
-    while (in.n_landing < max) next(footstep_mode_ ? StepPlan<Scalar>{} : plan_);
-  }
-
-  static KickResult<Scalar> refuse(KickResult<Scalar> k, KickStatus s) noexcept {
-    k.status = s;
-    return k;
+    const std::size_t room = WeightShiftInput<Scalar>::max_landings - in.n_landing;
+    in.stops = motions_.coming(plan_, params_.footsteps, room, next);  // queued steps, or the running plan
   }
 
   /// The foot's offset at progress u of the current step: the steady gait,
@@ -744,19 +506,19 @@ class Walker {
     si.left = clock_.leg(Side::left);
     si.right = clock_.leg(Side::right);
     si.plan = plan_;
-    si.timing = timing_;
+    si.timing = sync_.timing();
     si.steps_per_s = params_.steps_per_s;
     si.tilt_rad = tilt_;
     StabilizerOutput<Scalar> so;
     parts_.stabilizer.update(si, so);
-    if (!finite(so)) {
+    if (!legkit::detail::all_finite(so)) {
       so = StabilizerOutput<Scalar>{};
       f.report.stabilizer_nonfinite = true;
     }
     hold_step_ = so.hold_step;
     shift += so.torso_shift_m;
-    update_dribble(dt, walking);
-    shift.x() += lean_;
+    dribbling_.update(dt, walking, clock_.swing_side());
+    shift.x() += dribbling_.lean();
     f.torso_shift_m = shift;
     // Feet: neutral place + oscillators + lift + height, minus the torso's shift.
     Joints q = robot_.stance();
@@ -767,8 +529,8 @@ class Walker {
       ft.p_TorsoSole = (s == Side::left ? nl : nr);
       ft.p_TorsoSole.y() += out * params_.stance_widening_m;
       ft.p_TorsoSole.x() -= params_.torso_offset_x_m;
-      ft.p_TorsoSole.x() += dribble_offset_[k].x;
-      ft.p_TorsoSole.y() += dribble_offset_[k].y;
+      ft.p_TorsoSole.x() += dribbling_.offset(s).x;
+      ft.p_TorsoSole.y() += dribbling_.offset(s).y;
       if (walking) {
         const LegPhase<Scalar> p = clock_.leg(s);
         const Offset o = offset(p, u);
@@ -783,41 +545,11 @@ class Walker {
       ft.yaw_rad += so.leg[k].yaw_rad;
       f.feet[k] = ft;
       f.report.ik[k] = robot_.solve_leg(s, ft, q);
-      const LegJointRoles<Scalar> roles = robot_.roles(s);
-      add(q, roles.hip_roll, so.leg[k].hip_roll_rad);
-      add(q, roles.ankle_roll, so.leg[k].ankle_roll_rad);
-      add(q, roles.hip_pitch, so.leg[k].hip_pitch_rad);
-      add(q, roles.ankle_pitch, so.leg[k].ankle_pitch_rad);
-      add(q, roles.shoulder_pitch, so.leg[k].shoulder_pitch_rad);
-      add(q, roles.shoulder_roll, so.leg[k].shoulder_roll_rad);
+      legkit::detail::add_turns(q, robot_.roles(s), so.leg[k]);  // the stabiliser's joint turns (stabilizer.hpp)
     }
-    // Every target finite and inside its limits.
-    const Joints& lo = robot_.lower();
-    const Joints& hi = robot_.upper();
-    std::uint8_t clamped = 0;
-    for (int j = 0; j < R::dof; ++j) {
-      Scalar v = q(j);
-      if (!legkit::detail::is_finite(v)) v = q_(j);
-      const Scalar c = legkit::detail::clamp(v, lo(j), hi(j));
-      if (c != q(j)) ++clamped;
-      q(j) = c;
-    }
-    f.report.joints_clamped = clamped;
+    f.report.joints_clamped = legkit::detail::clamp_joints(q, q_, robot_.lower(), robot_.upper());  // walker_robot.hpp
     q_ = q;
     f.q = q;
-  }
-
-  static void add(Joints& q, const JointRole<Scalar>& role, const Scalar& angle) noexcept {
-    if (role.index >= 0 && role.index < R::dof && angle != Scalar(0)) q(role.index) += role.sign * angle;
-  }
-  static bool finite(const StabilizerOutput<Scalar>& so) noexcept {
-    bool ok = legkit::detail::all_finite(so.torso_shift_m);
-    for (const LegCorrection<Scalar>& c : so.leg)
-      ok = ok && legkit::detail::all_finite(c.p_sole_m) && legkit::detail::is_finite(c.yaw_rad) &&
-           legkit::detail::is_finite(c.hip_roll_rad) && legkit::detail::is_finite(c.ankle_roll_rad) &&
-           legkit::detail::is_finite(c.hip_pitch_rad) && legkit::detail::is_finite(c.ankle_pitch_rad) &&
-           legkit::detail::is_finite(c.shoulder_pitch_rad) && legkit::detail::is_finite(c.shoulder_roll_rad);
-    return ok;
   }
 
   R robot_;
@@ -830,31 +562,22 @@ class Walker {
   Scalar scale_ = Scalar(0);
   std::uint32_t ramp_step_ = 0, steps_ = 0;
   bool stop_requested_ = false, start_pending_ = false, closing_step_ = false;
-  bool have_time_ = false;
-  double t_prev_ = 0.0;
-  StepTiming<Scalar> timing_{};
-  ImpactTiming impact_ = ImpactTiming::none;
-  Scalar impact_error_s_ = Scalar(0);
-  bool swing_lifted_ = false, hold_step_ = false;
+  FrameClock<Scalar> frames_{};  ///< the frames' times (frame_clock.hpp)
+  StepSync<Scalar> sync_{};  ///< impacts, waits, failed contacts (step_sync.hpp)
+  bool hold_step_ = false;
   std::array<Offset, 2> start_offsets_{};
   Odometry<Scalar> odometry_{};
-  std::array<std::uint32_t, 2> missed_{};
-  std::array<bool, 2> degraded_{};
   PolicyStatus report_command_ = PolicyStatus::ok, report_limiter_ = PolicyStatus::ok;
   bool clipped_ = false;
   Joints q_ = Joints::Zero();
   Vec<Scalar, 2> tilt_ = Vec<Scalar, 2>::Zero();
   EventListeners<Scalar, Listeners> listeners_{};
   Frame* events_ = nullptr;
-  FootstepQueue<Scalar, Queue> queue_{};
-  bool footstep_mode_ = false;
+  MotionQueue<Scalar, Queue> motions_{};  ///< footsteps, positioning step, kick (motion_queue.hpp)
   StepSource source_ = StepSource::command;
   Footstep<Scalar> placement_{};
-  std::uint32_t footstep_id_ = 0, next_id_ = 1;
-  bool dribbling_ = false;
-  DribbleParams<Scalar> dribble_{};
-  std::array<Offset, 2> dribble_offset_{};
-  Scalar lean_ = Scalar(0);
+  std::uint32_t footstep_id_ = 0;
+  Dribbling<Scalar> dribbling_{};
 };
 
 }  // namespace legkit::gait
