@@ -641,3 +641,27 @@ TEST_CASE_TEMPLATE("hostile input for thousands of frames: every target finite a
   Walker<op3::WalkAdaptor<S>> b(op);
   hammer(b, op);
 }
+
+// Found while splitting the walker: reset() kept an impact measured in the
+// running step, so the first step after a reset reported that stale timing.
+TEST_CASE_TEMPLATE("StepSync::reset forgets the impact of the running step", S, float, double) {
+  const WalkerParams<S> wp;
+  PhaseClock<S> clock;
+  clock.reset(Side::left);
+  StepSync<S> sync;
+  ContactUpdate<S> lifted;  // both feet lifted: the swing foot is up
+  const S dt = S(0.01);
+  sync.advance(clock, 0.01, dt, lifted, true, false, wp);
+  ContactUpdate<S> down = lifted;
+  const std::size_t sw = clock.swing_side() == Side::left ? 0 : 1;
+  down.loaded[sw] = true;
+  down.event[sw] = {ContactEventKind::touchdown, 0.02};
+  sync.advance(clock, 0.02, dt, down, true, false, wp);  // early in the step
+  StepSync<S> kept = sync;
+  kept.complete(clock.swing_side(), 0);
+  REQUIRE(kept.timing().last == ImpactTiming::early);  // the impact was measured
+  sync.reset();
+  sync.complete(clock.swing_side(), 0);
+  CHECK(sync.timing().last == ImpactTiming::none);
+  CHECK(sync.timing().last_error_s == S(0));
+}

@@ -102,10 +102,12 @@ template <class Scalar_> class StepSync {
     timing_ = {};
     swing_lifted_ = false;
   }
-  /// begin(), and every foot's contact trusted again (an impact measured in
-  /// the running step stays until the next boundary).
+  /// begin(), no impact measured in the running step, and every foot's
+  /// contact trusted again.
   void reset() noexcept {
     begin();
+    impact_ = ImpactTiming::none;
+    impact_error_s_ = Scalar_(0);
     missed_ = {};
     degraded_ = {};
   }
