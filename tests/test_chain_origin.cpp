@@ -49,6 +49,46 @@ TEST_CASE("The four forms of one rotation give the same matrix (1e-15) on 10^4 r
   CHECK(worst < 1e-15 * 8);
 }
 
+TEST_CASE("Quaternion and axis-angle forms equal Eigen's conversions; off matrices become rotations near them") {
+  // legkit forms these in scalar code (cheap to compile); Eigen's Quaternion
+  // and AngleAxis are the independent reference. Unnormalised inputs, 10^4 each.
+  std::mt19937 rng(271828);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), ang(-4.0, 4.0), off(-1e-7, 1e-7);
+  double worst_q = 0.0, worst_aa = 0.0, worst_orth = 0.0, worst_near = 0.0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    const double w = u(rng), x = u(rng), y = u(rng), z = u(rng);
+    const Mat3<double> Rq = origin_rotation<double>(Origin<double>::from_quaternion(0, 0, 0, w, x, y, z));
+    worst_q = std::max(worst_q, (Rq - Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix()).cwiseAbs().maxCoeff());
+    const double t = ang(rng);
+    const Mat3<double> Ra = origin_rotation<double>(Origin<double>::from_axis_angle(0, 0, 0, x, y, z, t));
+    worst_aa = std::max(worst_aa, (Ra - Eigen::AngleAxisd(t, Vec3<double>(x, y, z).normalized()).toRotationMatrix())
+                                      .cwiseAbs().maxCoeff());
+    // A rotation written with up to 1e-7 of error per entry: projected onto a
+    // rotation (orthonormal, det +1) no further from it than the error allows.
+    std::array<double, 9> m{};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[static_cast<std::size_t>(3 * r + c)] = Rq(r, c) + off(rng);
+    const auto o_m = Origin<double>::from_matrix(0, 0, 0, m);
+    REQUIRE(origin_is_valid(o_m));
+    const Mat3<double> Rm = origin_rotation<double>(o_m);
+    worst_orth = std::max(worst_orth, (Rm.transpose() * Rm - Mat3<double>::Identity()).cwiseAbs().maxCoeff());
+    CHECK(Rm.determinant() > 0.0);
+    worst_near = std::max(worst_near, (Rm - Rq).cwiseAbs().maxCoeff());
+  }
+  MESSAGE("quaternion " << worst_q << ", axis-angle " << worst_aa << ", projected: orthonormal to " << worst_orth
+                        << ", " << worst_near << " from the rotation");
+  CHECK(worst_q <= 4e-16);
+  CHECK(worst_aa <= 8e-16);
+  CHECK(worst_orth <= 4e-15);
+  CHECK(worst_near <= 1e-6);
+  // A reflection and a scaled rotation are no rotations: invalid, the identity.
+  const auto mirror = Origin<double>::from_matrix(0, 0, 0, {1, 0, 0, 0, 1, 0, 0, 0, -1});
+  const auto scaled = Origin<double>::from_matrix(0, 0, 0, {1.001, 0, 0, 0, 1, 0, 0, 0, 1});
+  CHECK_FALSE(origin_is_valid(mirror));
+  CHECK_FALSE(origin_is_valid(scaled));
+  CHECK(origin_rotation<double>(mirror) == Mat3<double>::Identity());
+}
+
 TEST_CASE("Each form means what its name says") {
   // rpy: Rz(yaw)·Ry(pitch)·Rx(roll), the URDF convention.
   const Origin<double> o_rpy{0, 0, 0, 0.3, -0.2, 1.1};

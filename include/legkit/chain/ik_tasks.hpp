@@ -40,10 +40,14 @@ template <class Scalar_> struct PoseTask {
     tip_jacobian(data, J6);
     const Vec3<Scalar_> e_p = X_target.p - X.p;
     const Vec3<Scalar_> e_r = rotation_error(X_target.R, X.R);
-    e.template head<3>() = weight_position * e_p;
-    e.template tail<3>() = weight_rotation * e_r;
-    Jt.template topRows<3>() = weight_position * J6.template topRows<3>();
-    Jt.template bottomRows<3>() = weight_rotation * J6.template bottomRows<3>();
+    for (int r = 0; r < 3; ++r) {  // weighted rows (element by element: cheap to compile)
+      e(r) = weight_position * e_p(r);
+      e(3 + r) = weight_rotation * e_r(r);
+      for (int k = 0; k < M::dof; ++k) {
+        Jt(r, k) = weight_position * J6(r, k);
+        Jt(3 + r, k) = weight_rotation * J6(3 + r, k);
+      }
+    }
     return {e_p.norm(), e_r.norm()};
   }
 };
@@ -59,8 +63,10 @@ template <class Scalar_> struct PositionTask {
     Mat<Scalar_, 6, M::dof> J6;
     tip_jacobian(data, J6);
     const Vec3<Scalar_> e_p = p_target - data.X_BaseTip().p;
-    e = weight * e_p;
-    Jt = weight * J6.template topRows<3>();
+    for (int r = 0; r < 3; ++r) {
+      e(r) = weight * e_p(r);
+      for (int k = 0; k < M::dof; ++k) Jt(r, k) = weight * J6(r, k);
+    }
     return {e_p.norm(), Scalar_(0)};
   }
 };

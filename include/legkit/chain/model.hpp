@@ -36,8 +36,13 @@ template <class S> struct JointModel {
 /// The joint's fixed placement (rotation and translation) from its Origin, in
 /// whichever form the Origin holds it (chain/origin.hpp).
 template <class S, class G> void set_placement(JointModel<S>& j, const Origin<G>& o) noexcept {
-  j.R0 = origin_rotation<S>(o);
-  j.R0_is_identity = origin_rotation<double>(o) == Mat3<double>::Identity();
+  const Mat3<double> R0 = origin_rotation<double>(o);  // formed in double whatever S is
+  j.R0_is_identity = true;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      j.R0(r, c) = S(R0(r, c));
+      j.R0_is_identity = j.R0_is_identity && R0(r, c) == (r == c ? 1.0 : 0.0);
+    }
   j.p0 = origin_translation<S>(o);
   j.p0_is_zero = o.x == G(0) && o.y == G(0) && o.z == G(0);
   const bool nx = !(o.x == G(0)), ny = !(o.y == G(0)), nz = !(o.z == G(0));

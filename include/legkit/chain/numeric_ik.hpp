@@ -106,8 +106,10 @@ StackError<typename M::Scalar> evaluate_stack(const M& model, D& data, E& e, J& 
     Mat<S, T::rows, 1> e_t;
     Mat<S, T::rows, M::dof> J_t;
     const TaskError<S> err = task.evaluate(model, data, e_t, J_t);
-    e.template segment<T::rows>(row) = e_t;
-    Jac.template middleRows<T::rows>(row) = J_t;
+    for (int r = 0; r < T::rows; ++r) {
+      e(row + r) = e_t(r);
+      for (int k = 0; k < M::dof; ++k) Jac(row + r, k) = J_t(r, k);
+    }
     row += T::rows;
     out.position = out.position < err.position ? err.position : out.position;
     out.rotation = out.rotation < err.rotation ? err.rotation : out.rotation;
@@ -237,25 +239,35 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
                     (result.q(k) >= model.q_upper(k) && g(k) > S(0));
       linearised = true;
     }
+    // The damped normal equations, frozen joints' rows and columns cut out
+    // (element by element: these loops cost far less to compile than Eigen's
+    // block expressions, and give the same numbers).
     Mat<S, N, N> A = H;
     Q dq = g;
     for (int k = 0; k < N; ++k) {
       A(k, k) += lambda * (S(1) + H(k, k));
       if (frozen(k)) {
-        A.row(k).setZero();
-        A.col(k).setZero();
+        for (int m = 0; m < N; ++m) A(k, m) = A(m, k) = S(0);
         A(k, k) = S(1);
         dq(k) = S(0);
       }
     }
     const bool solved = detail::cholesky_solve(A, dq);
-    const S step = dq.template lpNorm<Eigen::Infinity>();
+    S step(0);  // the largest joint step; a NaN sticks
+    for (int k = 0; k < N; ++k) {
+      using std::abs;
+      const S a = abs(dq(k));
+      if (a > step || !(a == a)) step = a;
+      if (!(step == step)) break;
+    }
     if (!solved || !detail::is_finite(step)) {
       lambda *= S(10);
       continue;
     }
-    if (step > options.max_step) dq *= options.max_step / step;
-    const Q q_new = model.clamp(result.q + dq);
+    const S shrink = step > options.max_step ? options.max_step / step : S(1);
+    Q q_step;
+    for (int k = 0; k < N; ++k) q_step(k) = result.q(k) + (step > options.max_step ? dq(k) * shrink : dq(k));
+    const Q q_new = model.clamp(q_step);
     result.iterations = it + 1;
     forward_kinematics(model, data, q_new);
     Mat<S, R, 1> e_new;

@@ -8,6 +8,7 @@
 #include "legkit/core/rotation.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace legkit {
 
@@ -69,17 +70,84 @@ template <class G> std::array<double, 9> rotation_values(const Origin<G>& o) noe
   for (std::size_t k = 0; k < 9; ++k) v[k] = static_cast<double>(detail::value_of(o.rotation[k]));
   return v;
 }
-inline Mat3<double> row_major(const std::array<double, 9>& v) noexcept {
-  Mat3<double> R;
-  R << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
-  return R;
+/// The forms' rotations in plain scalar code (row-major 3×3): this runs at
+/// model construction only, and Eigen's Quaternion/AngleAxis cost most of a
+/// second of compile time in every translation unit that builds a model.
+/// The norms are summed in the order of Eigen's SSE2 code, so on x86-64 the
+/// numbers equal Eigen's to the last bit (elsewhere to rounding; the test
+/// compares with Eigen's conversions: tests/test_chain_origin.cpp).
+using Rows3 = std::array<double, 9>;
+
+/// The normalised quaternion (w, x, y, z) as a rotation matrix.
+inline Rows3 quaternion_rows(double w, double x, double y, double z) noexcept {
+  const double n = std::sqrt((x * x + z * z) + (y * y + w * w));
+  w /= n; x /= n; y /= n; z /= n;
+  const double tx = 2.0 * x, ty = 2.0 * y, tz = 2.0 * z;
+  const double twx = tx * w, twy = ty * w, twz = tz * w;
+  const double txx = tx * x, txy = ty * x, txz = tz * x;
+  const double tyy = ty * y, tyz = tz * y, tzz = tz * z;
+  return {1.0 - (tyy + tzz), txy - twz,         txz + twy,
+          txy + twz,         1.0 - (txx + tzz), tyz - twx,
+          txz - twy,         tyz + twx,         1.0 - (txx + tyy)};
 }
-/// Rotation matrices within 1e-12 of orthonormal are used as given; others
-/// (within origin_is_valid's 1e-6) are projected onto a rotation through
-/// their quaternion.
+
+/// Rotation by angle about the (normalised) axis (ax, ay, az): Rodrigues.
+inline Rows3 axis_angle_rows(double ax, double ay, double az, double angle) noexcept {
+  const double n = std::sqrt((ax * ax + ay * ay) + az * az);
+  ax /= n; ay /= n; az /= n;
+  const double s = std::sin(angle), c = std::cos(angle), c1 = 1.0 - c;
+  const double sx = s * ax, sy = s * ay, sz = s * az;
+  const double cx = c1 * ax, cy = c1 * ay, cz = c1 * az;
+  const double xy = cx * ay, xz = cx * az, yz = cy * az;
+  return {cx * ax + c, xy - sz,     xz + sy,
+          xy + sz,     cy * ay + c, yz - sx,
+          xz - sy,     yz + sx,     cz * az + c};
+}
+
+/// Whether R is within tol of orthonormal (|RᵀR − I| elementwise) with det > 0.
+inline bool is_rotation(const Rows3& R, double tol) noexcept {
+  for (double v : R)
+    if (!std::isfinite(v)) return false;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const double d = R[a] * R[b] + R[3 + a] * R[3 + b] + R[6 + a] * R[6 + b] - (a == b ? 1.0 : 0.0);
+      if (!(std::abs(d) <= tol)) return false;
+    }
+  const double det = R[0] * (R[4] * R[8] - R[5] * R[7]) - R[1] * (R[3] * R[8] - R[5] * R[6]) +
+                     R[2] * (R[3] * R[7] - R[4] * R[6]);
+  return det > 0.0;
+}
+
 inline bool is_rotation(const Mat3<double>& R, double tol) noexcept {
-  return detail::all_finite(R) && (R.transpose() * R - Mat3<double>::Identity()).cwiseAbs().maxCoeff() <= tol &&
-         R.determinant() > 0.0;
+  Rows3 rows;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) rows[std::size_t(3 * r + c)] = R(r, c);
+  return is_rotation(rows, tol);
+}
+
+/// The rotation nearest a matrix within 1e-6 of one, through its quaternion
+/// (the largest of w, x, y, z found first, so the division is well
+/// conditioned), then normalised.
+inline Rows3 project_rows(const Rows3& R) noexcept {
+  const double t = R[0] + R[4] + R[8];
+  double w, x, y, z;
+  if (t > 0.0) {
+    const double r = std::sqrt(t + 1.0), f = 0.5 / r;
+    w = 0.5 * r; x = (R[7] - R[5]) * f; y = (R[2] - R[6]) * f; z = (R[3] - R[1]) * f;
+  } else {
+    int i = 0;
+    if (R[4] > R[0]) i = 1;
+    if (R[8] > R[4 * i]) i = 2;
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double r = std::sqrt(R[4 * i] - R[4 * j] - R[4 * k] + 1.0), f = 0.5 / r;
+    double q[3];
+    q[i] = 0.5 * r;
+    w = (R[3 * k + j] - R[3 * j + k]) * f;
+    q[j] = (R[3 * j + i] + R[3 * i + j]) * f;
+    q[k] = (R[3 * k + i] + R[3 * i + k]) * f;
+    x = q[0]; y = q[1]; z = q[2];
+  }
+  return quaternion_rows(w, x, y, z);
 }
 }  // namespace detail
 
@@ -101,7 +169,7 @@ template <class G> bool origin_is_valid(const Origin<G>& o) noexcept {
     case RotationForm::axis_angle:
       return finite(4) && v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 0.0;
     case RotationForm::matrix:
-      return finite(9) && detail::is_rotation(detail::row_major(v), 1e-6);
+      return finite(9) && detail::is_rotation(v, 1e-6);
   }
   return false;
 }
@@ -113,21 +181,20 @@ template <class S, class G> Mat3<S> origin_rotation(const Origin<G>& o) noexcept
   Mat3<double> R = Mat3<double>::Identity();
   if (origin_is_valid(o)) {
     const std::array<double, 9> v = detail::rotation_values(o);
+    detail::Rows3 rows = v;
     switch (o.form) {
       case RotationForm::rpy:
         R = rpy(double(detail::value_of(o.roll)), double(detail::value_of(o.pitch)), double(detail::value_of(o.yaw)));
         break;
-      case RotationForm::quaternion:
-        R = Eigen::Quaterniond(v[0], v[1], v[2], v[3]).normalized().toRotationMatrix();
-        break;
-      case RotationForm::axis_angle:
-        R = Eigen::AngleAxisd(v[3], Vec3<double>(v[0], v[1], v[2]).normalized()).toRotationMatrix();
-        break;
+      case RotationForm::quaternion: rows = detail::quaternion_rows(v[0], v[1], v[2], v[3]); break;
+      case RotationForm::axis_angle: rows = detail::axis_angle_rows(v[0], v[1], v[2], v[3]); break;
       case RotationForm::matrix:
-        R = detail::row_major(v);
-        if (!detail::is_rotation(R, 1e-12)) R = Eigen::Quaterniond(R).normalized().toRotationMatrix();
+        if (!detail::is_rotation(rows, 1e-12)) rows = detail::project_rows(rows);
         break;
     }
+    if (o.form != RotationForm::rpy)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = rows[std::size_t(3 * r + c)];
   }
   Mat3<S> out;
   for (int r = 0; r < 3; ++r)

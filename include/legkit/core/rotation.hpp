@@ -13,11 +13,14 @@ namespace legkit {
 /// A coordinate axis of a frame.
 enum class Axis : int { X = 0, Y = 1, Z = 2 };
 
+// The entries one by one: Eigen's comma initialiser is slow to compile.
 template <class Scalar_> Mat3<Scalar_> rot_x(const Scalar_& angle) {
   using std::cos; using std::sin;
   const Scalar_ c = cos(angle), s = sin(angle);
   Mat3<Scalar_> R;
-  R << Scalar_(1), Scalar_(0), Scalar_(0), Scalar_(0), c, -s, Scalar_(0), s, c;
+  R(0, 0) = Scalar_(1), R(0, 1) = Scalar_(0), R(0, 2) = Scalar_(0);
+  R(1, 0) = Scalar_(0), R(1, 1) = c, R(1, 2) = -s;
+  R(2, 0) = Scalar_(0), R(2, 1) = s, R(2, 2) = c;
   return R;
 }
 
@@ -25,7 +28,9 @@ template <class Scalar_> Mat3<Scalar_> rot_y(const Scalar_& angle) {
   using std::cos; using std::sin;
   const Scalar_ c = cos(angle), s = sin(angle);
   Mat3<Scalar_> R;
-  R << c, Scalar_(0), s, Scalar_(0), Scalar_(1), Scalar_(0), -s, Scalar_(0), c;
+  R(0, 0) = c, R(0, 1) = Scalar_(0), R(0, 2) = s;
+  R(1, 0) = Scalar_(0), R(1, 1) = Scalar_(1), R(1, 2) = Scalar_(0);
+  R(2, 0) = -s, R(2, 1) = Scalar_(0), R(2, 2) = c;
   return R;
 }
 
@@ -33,7 +38,9 @@ template <class Scalar_> Mat3<Scalar_> rot_z(const Scalar_& angle) {
   using std::cos; using std::sin;
   const Scalar_ c = cos(angle), s = sin(angle);
   Mat3<Scalar_> R;
-  R << c, -s, Scalar_(0), s, c, Scalar_(0), Scalar_(0), Scalar_(0), Scalar_(1);
+  R(0, 0) = c, R(0, 1) = -s, R(0, 2) = Scalar_(0);
+  R(1, 0) = s, R(1, 1) = c, R(1, 2) = Scalar_(0);
+  R(2, 0) = Scalar_(0), R(2, 1) = Scalar_(0), R(2, 2) = Scalar_(1);
   return R;
 }
 
@@ -92,13 +99,15 @@ Vec3<Scalar_> rotation_error(const Mat3<Scalar_>& R_target, const Mat3<Scalar_>&
     return v * scale;
   }
   // Near pi: n n^T = (R + R^T)/2 - cos(a) I, from its largest diagonal entry;
-  // the sign of the axis from the skew part.
+  // the sign of the axis from the skew part. (Element by element: Eigen's
+  // expressions for this rare branch cost more compile time than the rest.)
   const S c = cos2 / S(2);
-  const Mat3<S> B = (R + R.transpose()) / S(2) - c * Mat3<S>::Identity();
+  const auto B = [&](int i, int j) { return (R(i, j) + R(j, i)) / S(2) - (i == j ? c : c * S(0)); };
   int k = 0;
   if (B(1, 1) > B(k, k)) k = 1;
   if (B(2, 2) > B(k, k)) k = 2;
-  Vec3<S> n = B.col(k) / sqrt(B(k, k) > S(0) ? B(k, k) : S(1));
+  const S root = sqrt(B(k, k) > S(0) ? B(k, k) : S(1));
+  Vec3<S> n(B(0, k) / root, B(1, k) / root, B(2, k) / root);
   if (n.dot(v) < S(0)) n = -n;
   return n.normalized() * angle;
 }
