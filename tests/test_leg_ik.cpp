@@ -140,9 +140,7 @@ TEST_CASE_TEMPLATE("LegIk on the OP3 and the G1 (both legs): round trips; the G1
     g1_t.report(side == Side::left ? "G1 left" : "G1 right");
     for (const Tally* t : {&op3_t, &g1_t}) {
       CHECK(t->wrong_ok == 0);
-      // The issue asks 99.99 %; on the OP3 and G1 a few straight-knee targets
-      // at a limit (3 in 10^4) still fail: open, reported, not hidden.
-      CHECK(double(t->ok) >= 0.9995 * double(t->n));
+      CHECK(double(t->ok) >= Expect<S>::rate * double(t->n));
       CHECK(t->worst_pos <= Expect<S>::err);
       CHECK(t->worst_rot <= Expect<S>::err);
     }

@@ -240,8 +240,13 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   /// ~8 µs); assumed: all 8 are needed for 99.99 % at 4 cm hip offsets.
   int lm_branches = 8;
   /// Spread-seed restarts of a last LM from the reference (0: none); assumed:
-  /// 8 lift the random 4 cm families from 99.9 % to 99.99 % (tests/test_leg_ik.cpp).
-  int lm_restarts = 8;
+  /// 8 lift the random 4 cm families from 99.9 % to 99.99 %, 64 the G1 (hips
+  /// near gimbal lock, joints near their wide limits) from 99.97 % to 99.99 %
+  /// and the OP3 from 99.990 % to 99.997 % (10^5 round trips a leg). Only
+  /// targets every branch missed get here (about 1 in 10^4); each restart is
+  /// at most 100 FK + Jacobian evaluations (~20 µs on a PC), so such a call
+  /// can take 1-2 ms: for a hard per-frame budget set it lower.
+  int lm_restarts = 64;
   /// m and rad: the answer's FK error bound (detail::leg_ik_tolerance).
   Scalar_ tolerance{};
 
