@@ -6,8 +6,10 @@
 // 0.1 mm apart: closed form + Newton), the G1 (3 cm, tilted: closed form +
 // target corrections + Newton), a random pitch-roll-yaw leg with 4 cm / 2 cm
 // offsets, an exact yaw-roll-pitch leg, the FUmanoid; beside solve_ik and KDL
-// LMA on the same chains and targets (q uniform in 80 % of the limits).
-#include "support/kdl_bridge.hpp"
+// LMA on the same chains and targets (q uniform in 80 % of the limits). KDL
+// runs on its minimal chains (support/kdl_minimal.hpp: fixed placements folded
+// into the segments, as a URDF parse gives), the peer at its best.
+#include "support/kdl_minimal.hpp"
 
 #include "support/chains.hpp"
 
@@ -23,6 +25,7 @@
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -239,59 +242,88 @@ void BM_LegIkFumanoid(benchmark::State& state) {
   state.counters["success"] = double(ok) / double(i);
 }
 
-template <class P> void BM_Numeric(benchmark::State& state, P (*make)()) {
-  const P p = make();
-  Data<typename decltype(p.model)::Chain, double> data;
-  std::vector<Pose<double>> targets;
-  for (const auto& q : p.qs) targets.push_back(forward_kinematics(p.model, data, q));
-  std::size_t i = 0, ok = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % kTargets;
-    const auto seed = p.model.clamp(p.qs[k] + std::remove_cvref_t<decltype(p.qs[k])>::Constant(0.05));
-    const auto r = solve_ik(p.model, data, seed, IkOptions<double>{}, PoseTask<double>{targets[k], 1.0, 0.1});
-    ok += r.ok();
-    benchmark::DoNotOptimize(r.q.data());
-  }
-  state.counters["success"] = double(ok) / double(i);
+/// The success check both the legkit and the KDL numeric solvers get: the
+/// solver reports success and the answer's FK (each on its own chain) is within
+/// 1e-6 m and 1e-6 rad of the target, both measured by KDL's diff.
+bool at_target(bool reported_ok, const KDL::Frame& F, const KDL::Frame& target) {
+  return reported_ok && (F.p - target.p).Norm() <= 1e-6 && KDL::diff(F.M, target.M).Norm() <= 1e-6;
 }
 
-/// KDL on the same chain (a parallelogram as two coupled KDL joints that KDL
-/// solves independently), same targets and seeds. Solver 0: LMA, 1: NR_JL.
+/// legkit's solve_ik from the warm seed q + 0.05 rad (clamped). The check runs
+/// after the timed loop on the last answer per target (the solver is
+/// deterministic), so no timer pauses enter the figure.
+template <class P> void BM_Numeric(benchmark::State& state, P (*make)()) {
+  const P p = make();
+  using Q = std::remove_cvref_t<decltype(p.qs[0])>;
+  Data<typename decltype(p.model)::Chain, double> data;
+  std::vector<Pose<double>> targets;
+  std::vector<Q> seeds, answers(kTargets);
+  std::vector<char> reported(kTargets, 0);
+  for (const auto& q : p.qs) {
+    targets.push_back(forward_kinematics(p.model, data, q));
+    seeds.push_back(p.model.clamp(q + Q::Constant(0.05)));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % kTargets;
+    const auto r = solve_ik(p.model, data, seeds[k], IkOptions<double>{}, PoseTask<double>{targets[k], 1.0, 0.1});
+    reported[k] = r.ok();
+    answers[k] = r.q;
+    benchmark::DoNotOptimize(answers[k].data());
+  }
+  std::size_t ok = 0;
+  for (std::size_t k = 0; k < std::min<std::size_t>(i, kTargets); ++k)
+    ok += at_target(reported[k], to_kdl(forward_kinematics(p.model, data, answers[k])), to_kdl(targets[k]));
+  state.counters["success"] = double(ok) / double(std::min<std::size_t>(i, kTargets));
+}
+
+/// KDL on the minimal chain of the same model (a parallelogram as two KDL
+/// joints that KDL solves independently), same targets and seeds, success
+/// checked as for legkit. Solver 0: LMA, 1: NR_JL.
 template <class P> void BM_Kdl(benchmark::State& state, P (*make)(), int solver_kind) {
   const P p = make();
   Data<typename decltype(p.model)::Chain, double> data;
-  const KdlChain kdl = make_kdl_chain(p.model);
+  const KdlChain kdl = make_kdl_minimal_chain(p.model);
   const unsigned n = kdl.chain.getNrOfJoints();
-  // Unit weights and eps 1e-6: the same 1e-6 m / 1e-6 rad as legkit's IK.
+  // LMA: KDL's default iteration limits (500 iterations, joint increments
+  // 1e-15); unit weights and eps 1e-6 instead of the default (1, 1, 1, 0.01,
+  // 0.01, 0.01) and 1e-5, which its header gives for industrial arms of 0.5-3 m:
+  // KDL stops at |L·(dp, dr)| < eps, so these ask for the same 1e-6 m /
+  // 1e-6 rad that legkit's IK and the success check use.
   const Eigen::Matrix<double, 6, 1> L = Eigen::Matrix<double, 6, 1>::Ones();
   KDL::ChainIkSolverPos_LMA lma(kdl.chain, L, 1e-6, 500, 1e-15);
   KDL::ChainFkSolverPos_recursive fk(kdl.chain);
+  // NR_JL and its velocity solver at KDL's defaults (100 iterations, eps 1e-6 per twist component).
   KDL::ChainIkSolverVel_pinv vel(kdl.chain);
   KDL::JntArray lo(n), hi(n);
   for (unsigned j = 0; j < n; ++j) {
     lo(j) = p.model.q_lower(kdl.dof_of_joint[j]);
     hi(j) = p.model.q_upper(kdl.dof_of_joint[j]);
   }
-  KDL::ChainIkSolverPos_NR_JL nr_jl(kdl.chain, lo, hi, fk, vel, 100, 1e-6);
+  KDL::ChainIkSolverPos_NR_JL nr_jl(kdl.chain, lo, hi, fk, vel);
   std::vector<KDL::Frame> targets;
   std::vector<KDL::JntArray> seeds;
   for (const auto& q : p.qs) {
     targets.push_back(to_kdl(forward_kinematics(p.model, data, q)));
     seeds.push_back(kdl.expand(p.model.clamp(q + std::remove_cvref_t<decltype(q)>::Constant(0.05))));
   }
-  KDL::JntArray out(n);
-  std::size_t i = 0, ok = 0;
+  std::vector<KDL::JntArray> answers(kTargets, KDL::JntArray(n));
+  std::vector<char> reported(kTargets, 0);
+  std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % kTargets;
-    const int rc = solver_kind == 0 ? lma.CartToJnt(seeds[k], targets[k], out) : nr_jl.CartToJnt(seeds[k], targets[k], out);
-    benchmark::DoNotOptimize(out.data.data());
-    state.PauseTiming();  // success = the answer really is at the target, as for legkit
-    KDL::Frame F;
-    fk.JntToCart(out, F);
-    ok += rc >= 0 && (F.p - targets[k].p).Norm() <= 1e-6 && KDL::diff(F.M, targets[k].M).Norm() <= 1e-6;
-    state.ResumeTiming();
+    const int rc = solver_kind == 0 ? lma.CartToJnt(seeds[k], targets[k], answers[k])
+                                    : nr_jl.CartToJnt(seeds[k], targets[k], answers[k]);
+    reported[k] = rc >= 0;
+    benchmark::DoNotOptimize(answers[k].data.data());
   }
-  state.counters["success"] = double(ok) / double(i);
+  std::size_t ok = 0;
+  for (std::size_t k = 0; k < std::min<std::size_t>(i, kTargets); ++k) {
+    KDL::Frame F;
+    fk.JntToCart(answers[k], F);
+    ok += at_target(reported[k], F, targets[k]);
+  }
+  state.counters["success"] = double(ok) / double(std::min<std::size_t>(i, kTargets));
 }
 
 }  // namespace

@@ -1,0 +1,150 @@
+// Whole-robot FK + CoM (issue 14, item 3) beside its parts measured alone, in
+// the same run: a Biped (both legs and a rigid upper body,
+// center_of_mass(robot, data, q_left, q_right)) and the Humanoid tree (legs,
+// waist, arms, head: center_of_mass(robot, data, q)) of the FUmanoid, the OP3
+// and (Humanoid only: it has a waist) the G1, against one leg's FK + CoM
+// (center_of_mass(leg, data, q)) and each upper-body chain's FK + CoM alone,
+// on the same 64 cycled whole-robot configurations. scripts/bench-report turns
+// them into whole / (2 × leg + upper body), target ≤ 1.3×.
+// Names: Robot/<robot>/<biped|humanoid|leg|waist|limb/I>/<scalar>.
+#include "support/chains.hpp"
+
+#include "legkit/chain/biped.hpp"
+#include "legkit/chain/humanoid.hpp"
+#include "legkit/robots/fumanoid.hpp"
+#include "legkit/robots/op3.hpp"
+#include "legkit/robots/unitree_g1.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace legkit;
+using namespace legkit::testing;
+
+namespace {
+
+constexpr int kConfigs = 64;
+
+double load_now() {
+  double load[1] = {-1.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+/// Each robot's whole-robot models; has_biped: whether a Biped (rigid upper body) exists for it.
+struct Fumanoid {
+  static constexpr bool has_biped = true;
+  template <class S> static auto humanoid() { return fumanoid::make_humanoid<S>(); }
+  template <class S> static auto biped() { return fumanoid::make_robot<S>(); }
+};
+struct Op3 {
+  static constexpr bool has_biped = true;
+  template <class S> static auto humanoid() { return op3::make_humanoid<S>(); }
+  template <class S> static auto biped() { return op3::make_robot<S>(); }
+};
+struct G1 {
+  static constexpr bool has_biped = false;
+  template <class S> static auto humanoid() { return unitree_g1::make_humanoid<S>(); }
+};
+
+template <class R, class S> using HumanoidOf = decltype(R::template humanoid<S>());
+
+/// 64 whole-robot configurations, each chain's part uniform in its limits (seeded).
+template <class R, class S> std::vector<typename HumanoidOf<R, S>::Configuration> configurations() {
+  const auto robot = R::template humanoid<S>();
+  std::mt19937 rng(14);
+  std::vector<typename HumanoidOf<R, S>::Configuration> out(kConfigs);
+  for (auto& q : out)
+    robot.for_each_part([&](const auto& model, int offset) {
+      constexpr int n = std::remove_cvref_t<decltype(model)>::dof;
+      if constexpr (n > 0) q.template segment<n>(offset) = random_configuration(model, rng);
+    });
+  return out;
+}
+
+/// Whole humanoid: FK of every chain and the whole-robot CoM.
+template <class R, class S> void BM_Humanoid(benchmark::State& state) {
+  const auto robot = R::template humanoid<S>();
+  HumanoidData<typename HumanoidOf<R, S>::Chains, S> data;
+  const auto qs = configurations<R, S>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(center_of_mass(robot, data, qs[i++ % kConfigs]).data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["load"] = load_now();
+}
+
+/// Biped: both legs' FK + CoM and the whole-robot CoM (the legs' parts of the same configurations).
+template <class R, class S> void BM_Biped(benchmark::State& state) {
+  const auto robot = R::template biped<S>();
+  using H = HumanoidOf<R, S>;
+  using Leg = typename H::Chains::Leg;
+  static_assert(std::is_same_v<typename decltype(robot)::Leg, Model<Leg, S>>, "Biped and Humanoid share the leg");
+  BipedData<Leg, S> data;
+  std::vector<Vec<S, Leg::dof>> ql, qr;
+  for (const auto& q : configurations<R, S>()) {
+    ql.push_back(H::leg_q(q, Side::left));
+    qr.push_back(H::leg_q(q, Side::right));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % kConfigs;
+    benchmark::DoNotOptimize(center_of_mass(robot, data, ql[k], qr[k]).data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["load"] = load_now();
+}
+
+/// One chain of the humanoid alone: FK + CoM of that chain at its part of the configurations.
+/// Part: -1 the left leg, -2 the waist, I >= 0 limb I.
+template <class R, class S, int Part> void BM_Part(benchmark::State& state) {
+  const auto robot = R::template humanoid<S>();
+  using H = HumanoidOf<R, S>;
+  const auto& model = [&]() -> const auto& {
+    if constexpr (Part == -1) return robot.left_leg;
+    else if constexpr (Part == -2) return robot.waist;
+    else return std::get<std::size_t(Part)>(robot.limbs);
+  }();
+  using M = std::remove_cvref_t<decltype(model)>;
+  Data<typename M::Chain, S> data;
+  std::vector<Vec<S, M::dof>> qs;
+  for (const auto& q : configurations<R, S>()) {
+    if constexpr (Part == -1) qs.push_back(H::leg_q(q, Side::left));
+    else if constexpr (Part == -2) qs.push_back(H::waist_q(q));
+    else qs.push_back(H::template limb_q<std::size_t(Part)>(q));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(center_of_mass(model, data, qs[i++ % kConfigs]).data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["load"] = load_now();
+}
+
+template <class R, class S> void register_robot(const std::string& robot, const std::string& scalar) {
+  const auto name = [&](const std::string& what) { return "Robot/" + robot + "/" + what + "/" + scalar; };
+  if constexpr (R::has_biped) benchmark::RegisterBenchmark(name("biped").c_str(), BM_Biped<R, S>);
+  benchmark::RegisterBenchmark(name("humanoid").c_str(), BM_Humanoid<R, S>);
+  benchmark::RegisterBenchmark(name("leg").c_str(), BM_Part<R, S, -1>);
+  benchmark::RegisterBenchmark(name("waist").c_str(), BM_Part<R, S, -2>);
+  detail::static_for<HumanoidOf<R, S>::n_limbs>([&](auto I) {
+    constexpr int i = int(decltype(I)::value);
+    benchmark::RegisterBenchmark(name("limb/" + std::to_string(i)).c_str(), BM_Part<R, S, i>);
+  });
+}
+
+const bool registered = [] {
+  register_robot<Fumanoid, double>("fumanoid", "double");
+  register_robot<Fumanoid, float>("fumanoid", "float");
+  register_robot<Op3, double>("op3", "double");
+  register_robot<Op3, float>("op3", "float");
+  register_robot<G1, double>("g1", "double");
+  register_robot<G1, float>("g1", "float");
+  return true;
+}();
+
+}  // namespace
