@@ -21,6 +21,7 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -129,30 +130,45 @@ template <Op op, class Chain_, class S> void BM_Handwritten(benchmark::State& st
   state.counters["load"] = load_average();
 }
 
+/// The success check of both numeric IKs: the solver reports success and the
+/// answer's FK (on its own chain) is within the tolerances of the target,
+/// measured by KDL's diff (position norm, rotation angle).
+bool at_target(bool reported_ok, const KDL::Frame& F, const KDL::Frame& target, double tol_p, double tol_r) {
+  return reported_ok && (F.p - target.p).Norm() <= tol_p && KDL::diff(F.M, target.M).Norm() <= tol_r;
+}
+
 /// Warm seed: the target is FK(q), the seed q moved by 0.05 rad per joint
-/// (what the previous frame gives a walker).
+/// (what the previous frame gives a walker). Success is checked after the
+/// timed loop on the last answer per target (the solver is deterministic).
 template <class Chain_, class S> void BM_NumericIk(benchmark::State& state) {
   const Model<Chain_, S> model(geometry_of<Chain_>());
   Data<Chain_, S> data;
   const auto qs = configurations(model);
   std::vector<Pose<S>> targets;
-  std::vector<Vec<S, Chain_::dof>> seeds;
+  std::vector<Vec<S, Chain_::dof>> seeds, answers(kConfigs);
+  std::vector<char> reported(kConfigs, 0);
   for (const auto& q : qs) {
     targets.push_back(forward_kinematics(model, data, q));
     seeds.push_back(model.clamp(q + Vec<S, Chain_::dof>::Constant(S(0.05))));
   }
   IkOptions<S> options;
   if constexpr (std::is_same_v<S, float>) options.tolerance_position = options.tolerance_rotation = S(2e-5);
-  std::size_t i = 0, ok = 0, n = 0;
+  std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % kConfigs;
     PoseTask<S> task;
     task.X_target = targets[k];
     const auto r = solve_ik(model, data, seeds[k], options, task);
-    ok += r.ok();
-    ++n;
-    benchmark::DoNotOptimize(r.q.data());
+    reported[k] = r.ok();
+    answers[k] = r.q;
+    benchmark::DoNotOptimize(answers[k].data());
   }
+  std::size_t ok = 0;
+  const std::size_t n = std::min<std::size_t>(i, kConfigs);
+  for (std::size_t k = 0; k < n; ++k)
+    ok += at_target(reported[k], to_kdl(forward_kinematics(model, data, answers[k]).template cast<double>()),
+                    to_kdl(targets[k].template cast<double>()), double(options.tolerance_position),
+                    double(options.tolerance_rotation));
   state.counters["success"] = double(ok) / double(n);
 }
 
@@ -227,19 +243,21 @@ template <class Chain_> void BM_KdlLmaIk(benchmark::State& state) {
     targets.push_back(to_kdl(forward_kinematics(model, data, q)));
     seeds.push_back(kdl.expand(model.clamp(q + Vec<double, Chain_::dof>::Constant(0.05))));
   }
-  KDL::JntArray out(kdl.chain.getNrOfJoints());
+  std::vector<KDL::JntArray> answers(kConfigs, KDL::JntArray(kdl.chain.getNrOfJoints()));
+  std::vector<char> reported(kConfigs, 0);
   KDL::ChainFkSolverPos_recursive fk(kdl.chain);
-  std::size_t i = 0, ok = 0, n = 0;
+  std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % kConfigs;
-    solver.CartToJnt(seeds[k], targets[k], out);
-    state.PauseTiming();
+    reported[k] = solver.CartToJnt(seeds[k], targets[k], answers[k]) >= 0;
+    benchmark::DoNotOptimize(answers[k].data.data());
+  }
+  std::size_t ok = 0;
+  const std::size_t n = std::min<std::size_t>(i, kConfigs);
+  for (std::size_t k = 0; k < n; ++k) {
     KDL::Frame F;
-    fk.JntToCart(out, F);
-    ok += (F.p - targets[k].p).Norm() <= 1e-6 && KDL::diff(F.M, targets[k].M).Norm() <= 1e-6;
-    ++n;
-    state.ResumeTiming();
-    benchmark::DoNotOptimize(out.data.data());
+    fk.JntToCart(answers[k], F);
+    ok += at_target(reported[k], F, targets[k], 1e-6, 1e-6);
   }
   state.counters["success"] = double(ok) / double(n);
 }
