@@ -86,8 +86,10 @@ template <class S> void BM_FumanoidGeometric(benchmark::State& state) {
   state.counters["success"] = double(ok) / double(i);
 }
 
-template <class S> void BM_Op3Geometric(benchmark::State& state) {
+/// op3::LegIk; check: with check_on_chain (one FK on the exact chain, Newton steps if needed).
+template <class S, bool check> void BM_Op3Geometric(benchmark::State& state) {
   op3::LegIk<S> ik(op3::Side::left);
+  ik.check_on_chain = check;
   const Model<op3::LegChain, double> model(op3::leg_geometry<double>(op3::Side::left));
   Data<op3::LegChain, double> data;
   std::vector<Pose<S>> targets;
@@ -333,8 +335,10 @@ BENCHMARK(BM_FumanoidGeometric<float>)->Name("Ik/fumanoid/geometric/float");
 BENCHMARK_CAPTURE(BM_Numeric, fumanoid, fumanoid_problem)->Name("Ik/fumanoid/numeric/double");
 BENCHMARK_CAPTURE(BM_Kdl, fumanoid_lma, fumanoid_problem, 0)->Name("Ik/fumanoid/KDL_LMA");
 BENCHMARK_CAPTURE(BM_Kdl, fumanoid_nrjl, fumanoid_problem, 1)->Name("Ik/fumanoid/KDL_NR_JL");
-BENCHMARK(BM_Op3Geometric<double>)->Name("Ik/op3/geometric/double");
-BENCHMARK(BM_Op3Geometric<float>)->Name("Ik/op3/geometric/float");
+BENCHMARK(BM_Op3Geometric<double, false>)->Name("Ik/op3/geometric/double");
+BENCHMARK(BM_Op3Geometric<float, false>)->Name("Ik/op3/geometric/float");
+BENCHMARK(BM_Op3Geometric<double, true>)->Name("Ik/op3/geometric_checked/double");
+BENCHMARK(BM_Op3Geometric<float, true>)->Name("Ik/op3/geometric_checked/float");
 BENCHMARK(BM_SixDofClosedForm<double>)->Name("Ik/op3/closed_form_only/double");
 BENCHMARK(BM_SixDofClosedForm<float>)->Name("Ik/op3/closed_form_only/float");
 BENCHMARK_CAPTURE(BM_Numeric, op3, op3_problem)->Name("Ik/op3/numeric/double");
