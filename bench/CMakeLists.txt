@@ -21,3 +21,9 @@ endif()
 add_executable(legkit_kinematics_ops tools/kinematics_ops.cpp)
 target_include_directories(legkit_kinematics_ops PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(legkit_kinematics_ops PRIVATE legkit::legkit legkit_warnings)
+
+# One whole-robot operation (or one of its chains) N times, for the
+# whole-robot instruction counts (scripts/bench-report --instructions).
+add_executable(legkit_robot_ops tools/robot_ops.cpp)
+target_include_directories(legkit_robot_ops PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(legkit_robot_ops PRIVATE legkit::legkit legkit_warnings)

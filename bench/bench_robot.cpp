@@ -6,64 +6,30 @@
 // (center_of_mass(leg, data, q)) and each upper-body chain's FK + CoM alone,
 // on the same 64 cycled whole-robot configurations. scripts/bench-report turns
 // them into whole / (2 × leg + upper body), target ≤ 1.3×.
-// Names: Robot/<robot>/<biped|humanoid|leg|waist|limb/I>/<scalar>.
-#include "support/chains.hpp"
-
-#include "legkit/chain/biped.hpp"
-#include "legkit/chain/humanoid.hpp"
-#include "legkit/robots/fumanoid.hpp"
-#include "legkit/robots/op3.hpp"
-#include "legkit/robots/unitree_g1.hpp"
+// "leg" is the left leg; the right one is measured too, since a mirrored
+// placement may fall into another placement class.
+// Names: Robot/<robot>/<biped|humanoid|leg|right_leg|waist|limb/I>/<scalar>.
+#include "whole_robots.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
-#include <random>
 #include <string>
 #include <vector>
 
 using namespace legkit;
-using namespace legkit::testing;
+using namespace legkit::bench;
 
 namespace {
 
-constexpr int kConfigs = 64;
+constexpr int kConfigs = kRobotConfigs;
 
 double load_now() {
   double load[1] = {-1.0};
   return getloadavg(load, 1) == 1 ? load[0] : -1.0;
 }
 
-/// Each robot's whole-robot models; has_biped: whether a Biped (rigid upper body) exists for it.
-struct Fumanoid {
-  static constexpr bool has_biped = true;
-  template <class S> static auto humanoid() { return fumanoid::make_humanoid<S>(); }
-  template <class S> static auto biped() { return fumanoid::make_robot<S>(); }
-};
-struct Op3 {
-  static constexpr bool has_biped = true;
-  template <class S> static auto humanoid() { return op3::make_humanoid<S>(); }
-  template <class S> static auto biped() { return op3::make_robot<S>(); }
-};
-struct G1 {
-  static constexpr bool has_biped = false;
-  template <class S> static auto humanoid() { return unitree_g1::make_humanoid<S>(); }
-};
-
-template <class R, class S> using HumanoidOf = decltype(R::template humanoid<S>());
-
-/// 64 whole-robot configurations, each chain's part uniform in its limits (seeded).
-template <class R, class S> std::vector<typename HumanoidOf<R, S>::Configuration> configurations() {
-  const auto robot = R::template humanoid<S>();
-  std::mt19937 rng(14);
-  std::vector<typename HumanoidOf<R, S>::Configuration> out(kConfigs);
-  for (auto& q : out)
-    robot.for_each_part([&](const auto& model, int offset) {
-      constexpr int n = std::remove_cvref_t<decltype(model)>::dof;
-      if constexpr (n > 0) q.template segment<n>(offset) = random_configuration(model, rng);
-    });
-  return out;
-}
+template <class R, class S> auto configurations() { return robot_configurations<R, S>(); }
 
 /// Whole humanoid: FK of every chain and the whole-robot CoM.
 template <class R, class S> void BM_Humanoid(benchmark::State& state) {
@@ -100,23 +66,15 @@ template <class R, class S> void BM_Biped(benchmark::State& state) {
 }
 
 /// One chain of the humanoid alone: FK + CoM of that chain at its part of the configurations.
-/// Part: -1 the left leg, -2 the waist, I >= 0 limb I.
+/// Part: -1 the left leg, -3 the right leg, -2 the waist, I >= 0 limb I.
 template <class R, class S, int Part> void BM_Part(benchmark::State& state) {
   const auto robot = R::template humanoid<S>();
   using H = HumanoidOf<R, S>;
-  const auto& model = [&]() -> const auto& {
-    if constexpr (Part == -1) return robot.left_leg;
-    else if constexpr (Part == -2) return robot.waist;
-    else return std::get<std::size_t(Part)>(robot.limbs);
-  }();
+  const auto& model = part_model<Part>(robot);
   using M = std::remove_cvref_t<decltype(model)>;
   Data<typename M::Chain, S> data;
   std::vector<Vec<S, M::dof>> qs;
-  for (const auto& q : configurations<R, S>()) {
-    if constexpr (Part == -1) qs.push_back(H::leg_q(q, Side::left));
-    else if constexpr (Part == -2) qs.push_back(H::waist_q(q));
-    else qs.push_back(H::template limb_q<std::size_t(Part)>(q));
-  }
+  for (const auto& q : configurations<R, S>()) qs.push_back(part_q<Part, H>(q));
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(center_of_mass(model, data, qs[i++ % kConfigs]).data());
@@ -130,6 +88,7 @@ template <class R, class S> void register_robot(const std::string& robot, const 
   if constexpr (R::has_biped) benchmark::RegisterBenchmark(name("biped").c_str(), BM_Biped<R, S>);
   benchmark::RegisterBenchmark(name("humanoid").c_str(), BM_Humanoid<R, S>);
   benchmark::RegisterBenchmark(name("leg").c_str(), BM_Part<R, S, -1>);
+  benchmark::RegisterBenchmark(name("right_leg").c_str(), BM_Part<R, S, -3>);
   benchmark::RegisterBenchmark(name("waist").c_str(), BM_Part<R, S, -2>);
   detail::static_for<HumanoidOf<R, S>::n_limbs>([&](auto I) {
     constexpr int i = int(decltype(I)::value);
