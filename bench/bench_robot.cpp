@@ -29,13 +29,11 @@ double load_now() {
   return getloadavg(load, 1) == 1 ? load[0] : -1.0;
 }
 
-template <class R, class S> auto configurations() { return robot_configurations<R, S>(); }
-
 /// Whole humanoid: FK of every chain and the whole-robot CoM.
 template <class R, class S> void BM_Humanoid(benchmark::State& state) {
   const auto robot = R::template humanoid<S>();
   HumanoidData<typename HumanoidOf<R, S>::Chains, S> data;
-  const auto qs = configurations<R, S>();
+  const auto qs = robot_configurations<R, S>();
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(center_of_mass(robot, data, qs[i++ % kConfigs]).data());
@@ -51,11 +49,7 @@ template <class R, class S> void BM_Biped(benchmark::State& state) {
   using Leg = typename H::Chains::Leg;
   static_assert(std::is_same_v<typename decltype(robot)::Leg, Model<Leg, S>>, "Biped and Humanoid share the leg");
   BipedData<Leg, S> data;
-  std::vector<Vec<S, Leg::dof>> ql, qr;
-  for (const auto& q : configurations<R, S>()) {
-    ql.push_back(H::leg_q(q, Side::left));
-    qr.push_back(H::leg_q(q, Side::right));
-  }
+  const auto ql = part_configurations<R, S, -1>(), qr = part_configurations<R, S, -3>();
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % kConfigs;
@@ -69,12 +63,9 @@ template <class R, class S> void BM_Biped(benchmark::State& state) {
 /// Part: -1 the left leg, -3 the right leg, -2 the waist, I >= 0 limb I.
 template <class R, class S, int Part> void BM_Part(benchmark::State& state) {
   const auto robot = R::template humanoid<S>();
-  using H = HumanoidOf<R, S>;
   const auto& model = part_model<Part>(robot);
-  using M = std::remove_cvref_t<decltype(model)>;
-  Data<typename M::Chain, S> data;
-  std::vector<Vec<S, M::dof>> qs;
-  for (const auto& q : configurations<R, S>()) qs.push_back(part_q<Part, H>(q));
+  Data<typename std::remove_cvref_t<decltype(model)>::Chain, S> data;
+  const auto qs = part_configurations<R, S, Part>();
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(center_of_mass(model, data, qs[i++ % kConfigs]).data());

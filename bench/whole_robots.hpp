@@ -68,4 +68,13 @@ template <int Part, class H, class Q> auto part_q(const Q& q) {
   return out;
 }
 
+/// One chain's parts of robot_configurations(): Part as for part_model (-3 the right leg).
+template <class R, class S, int Part> auto part_configurations() {
+  using H = HumanoidOf<R, S>;
+  using M = std::remove_cvref_t<decltype(part_model<Part>(std::declval<const H&>()))>;
+  std::vector<Vec<S, M::dof>> out;
+  for (const auto& q : robot_configurations<R, S>()) out.push_back(part_q<Part, H>(q));
+  return out;
+}
+
 }  // namespace legkit::bench

@@ -30,12 +30,9 @@ volatile double sink = 0;
 
 template <class R, class S, int Part> int run_part(long n) {
   const auto robot = R::template humanoid<S>();
-  using H = HumanoidOf<R, S>;
   const auto& model = part_model<Part>(robot);
-  using M = std::remove_cvref_t<decltype(model)>;
-  Data<typename M::Chain, S> data;
-  std::vector<Vec<S, M::dof>> qs;
-  for (const auto& q : robot_configurations<R, S>()) qs.push_back(part_q<Part, H>(q));
+  Data<typename std::remove_cvref_t<decltype(model)>::Chain, S> data;
+  const auto qs = part_configurations<R, S, Part>();
   for (long i = 0; i < n; ++i) sink = sink + double(chain_com(model, data, qs[std::size_t(i % kRobotConfigs)]));
   return 0;
 }
@@ -54,11 +51,7 @@ template <class R, class S> int run(const std::string& op, long n) {
       const auto robot = R::template biped<S>();
       using Leg = typename H::Chains::Leg;
       BipedData<Leg, S> data;
-      std::vector<Vec<S, Leg::dof>> ql, qr;
-      for (const auto& q : qs) {
-        ql.push_back(H::leg_q(q, Side::left));
-        qr.push_back(H::leg_q(q, Side::right));
-      }
+      const auto ql = part_configurations<R, S, -1>(), qr = part_configurations<R, S, -3>();
       for (long i = 0; i < n; ++i) {
         const auto k = std::size_t(i % kRobotConfigs);
         sink = sink + double(biped_com(robot, data, ql[k], qr[k]));
