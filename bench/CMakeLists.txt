@@ -14,6 +14,20 @@ target_link_libraries(legkit_bench PRIVATE legkit::legkit legkit_warnings
 if(LEGKIT_BUILD_TESTS)
   add_test(NAME bench_smoke COMMAND legkit_bench --benchmark_min_time=0.0001)
   set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
+  # scripts/bench-report end to end on a copy of the README (every table and
+  # marker pair written; figures meaningless at this run length).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    set(bench_report_readme ${CMAKE_CURRENT_BINARY_DIR}/bench_report_README.md)
+    add_test(NAME bench_report_readme_copy
+      COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/README.md ${bench_report_readme})
+    add_test(NAME bench_report_smoke
+      COMMAND ${Python3_EXECUTABLE} scripts/bench-report --binary $<TARGET_FILE:legkit_bench> --repetitions 2
+              --min-time 0.0001 --no-compile --readme ${bench_report_readme}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(bench_report_readme_copy PROPERTIES FIXTURES_SETUP bench_report_readme)
+    set_tests_properties(bench_report_smoke PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED bench_report_readme)
+  endif()
 endif()
 
 # One kinematics operation N times, for instruction counts under valgrind
