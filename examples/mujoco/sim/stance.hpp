@@ -6,53 +6,17 @@
 #pragma once
 
 #include "legkit/chain/humanoid.hpp"
-#include "legkit/chain/numeric_ik.hpp"
 
 #include <optional>
 
 namespace legkit::sim {
-
-/// A leg IK with the interface of the closed-form solvers of legkit/ik/
-/// (built from a ChainGeometry; solve(X_BaseSole) → result with ok() and q),
-/// made of the numeric solve_ik (legkit/chain/numeric_ik.hpp) on the exact
-/// chain: the stand-in until the closed form generated from the chain type
-/// covers the leg. Seeds from `seed` (e.g. knees bent); holds its workspace.
-template <class Chain_, class Scalar_ = double> class NumericLegIk {
- public:
-  using Configuration = Vec<Scalar_, Chain_::dof>;
-  struct Result {
-    Configuration q = Configuration::Zero();
-    IkStatus status = IkStatus::invalid_input;
-    bool ok() const noexcept { return status == IkStatus::converged; }
-  };
-
-  explicit NumericLegIk(const ChainGeometry<Chain_, double>& g, const Configuration& seed = Configuration::Zero())
-      : model_(g), seed_(seed) {
-    options_.tolerance_position = Scalar_(1e-10);
-    options_.tolerance_rotation = Scalar_(1e-10);
-    options_.max_iterations = 200;
-  }
-
-  Result solve(const Pose<Scalar_>& X_BaseSole) noexcept {
-    PoseTask<Scalar_> task;
-    task.X_target = X_BaseSole;
-    const IkResult<Scalar_, Chain_::dof> r = solve_ik(model_, data_, seed_, options_, task);
-    return Result{r.q, r.status};
-  }
-
- private:
-  Model<Chain_, Scalar_> model_;
-  Data<Chain_, Scalar_> data_{};
-  Configuration seed_;
-  IkOptions<Scalar_> options_{};
-};
 
 /// q_upper gives the waist and limbs (its leg entries are ignored); the soles
 /// are placed level at p_PelvisSole (left; the right one mirrored in y),
 /// both shifted along x until the CoM is com_ahead_m ahead of their midpoint
 /// (e.g. over the middle of feet that reach further forward than back). Empty
 /// if a leg IK fails. LegIk: any type whose solve(Pose) returns something with
-/// ok() and q (the closed-form solvers of legkit/ik/, NumericLegIk).
+/// ok() and q (the leg IK of legkit/ik/, e.g. LegIk<Chain, double>).
 template <class LegIk, class Chains_>
 std::optional<typename Humanoid<Chains_, double>::Configuration> balanced_stance(
     const HumanoidGeometry<Chains_, double>& geometry, typename Humanoid<Chains_, double>::Configuration q_upper,
