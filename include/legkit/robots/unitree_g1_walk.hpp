@@ -45,6 +45,11 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
   explicit WalkAdaptor(const StanceParams<Scalar_>& sp = {})
       : body_(humanoid_geometry<double>()), ik_{LegIk<LegChain, Scalar_>(body_.left_leg, knees_bent()),
                                                 LegIk<LegChain, Scalar_>(body_.right_leg, knees_bent())} {
+    // A frame's budget: the walker's targets lie well inside the workspace,
+    // and a target the branches miss (unreachable, at a limit) is clamped by
+    // the nearest mode; 8 spread restarts (not LegIk's 64) bound such a call
+    // at ~0.4 ms here (assumed; the walker's IK has never fallen back this far).
+    for (auto& ik : ik_) ik.lm_restarts = 8;
     lower_ = body_.q_lower;
     upper_ = body_.q_upper;
     for (std::size_t a = 0; a < 2; ++a) {
