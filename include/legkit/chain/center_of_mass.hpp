@@ -77,7 +77,7 @@ template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
 LEGKIT_FLATTEN const Vec3<Scalar_>& com_jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                                   const Eigen::MatrixBase<DerivedQ>& q,
                                   Eigen::MatrixBase<DerivedJ>& J) noexcept {
-  forward_kinematics(model, data, q);
+  detail::forward_kinematics_call(model, data, q);
   center_of_mass(model, data);
   com_jacobian(model, data, J);
   return data.p_com;
@@ -88,7 +88,7 @@ template <class Chain_, class Scalar_, class DerivedQ>
 LEGKIT_FLATTEN const Vec3<Scalar_>& center_of_mass(const Model<Chain_, Scalar_>& model,
                                     Data<Chain_, Scalar_>& data,
                                     const Eigen::MatrixBase<DerivedQ>& q) noexcept {
-  forward_kinematics(model, data, q);
+  detail::forward_kinematics_call(model, data, q);
   return center_of_mass(model, data);
 }
 

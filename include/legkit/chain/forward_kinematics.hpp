@@ -167,12 +167,8 @@ void fk_step(const JointModel<S>& j, const Pose<S>& X_parent, const S& q, const 
 
 /// Fills data.X_BaseBody (every joint's distal frame), data.axis and
 /// data.p_axis for configuration q. Returns the tip pose X_BaseTip.
-/// Never inlined: inlined into center_of_mass(model, data, q) (flattened),
-/// GCC forwarded the stored frames to the CoM pass in registers, more than
-/// there are, and spilled them (float CoM of the FUmanoid leg 1445
-/// instructions, 1216 with the call).
 template <class Chain_, class Scalar_, class Derived>
-[[gnu::noinline]] LEGKIT_FLATTEN const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
+LEGKIT_FLATTEN const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scalar_>& model,
                                         Data<Chain_, Scalar_>& data,
                                         const Eigen::MatrixBase<Derived>& q) noexcept {
   static_assert(Derived::SizeAtCompileTime == Chain_::dof, "q has the chain's DoF count");
@@ -191,5 +187,19 @@ template <class Chain_, class Scalar_, class Derived>
   });
   return data.X_BaseTip();
 }
+
+namespace detail {
+/// forward_kinematics() as a call, for the CoM algorithms. Why: flattened into
+/// center_of_mass(model, data, q), GCC forwarded the stored frames to the CoM
+/// pass in registers, more than there are, and spilled them (float CoM of the
+/// FUmanoid leg 1445 instructions, 1216 with the call). The Jacobian, which
+/// reads fewer of them, is faster with FK inlined.
+template <class Chain_, class Scalar_, class Derived>
+[[gnu::noinline]] const Pose<Scalar_>& forward_kinematics_call(const Model<Chain_, Scalar_>& model,
+                                                               Data<Chain_, Scalar_>& data,
+                                                               const Eigen::MatrixBase<Derived>& q) noexcept {
+  return forward_kinematics(model, data, q);
+}
+}  // namespace detail
 
 }  // namespace legkit
