@@ -189,11 +189,11 @@ LEGKIT_FLATTEN const Pose<Scalar_>& forward_kinematics(const Model<Chain_, Scala
 }
 
 namespace detail {
-/// forward_kinematics() as a call, for the CoM algorithms. Why: flattened into
-/// center_of_mass(model, data, q), GCC forwarded the stored frames to the CoM
-/// pass in registers, more than there are, and spilled them (float CoM of the
-/// FUmanoid leg 1445 instructions, 1216 with the call). The Jacobian, which
-/// reads fewer of them, is faster with FK inlined.
+/// forward_kinematics() as a call, for the CoM algorithms (and the float
+/// Jacobian). Why: flattened into center_of_mass(model, data, q), GCC forwarded
+/// the stored frames to the CoM pass in registers, more than there are, and
+/// spilled them (float CoM of the FUmanoid leg 1445 instructions, about 1220
+/// with the call).
 template <class Chain_, class Scalar_, class Derived>
 [[gnu::noinline]] const Pose<Scalar_>& forward_kinematics_call(const Model<Chain_, Scalar_>& model,
                                                                Data<Chain_, Scalar_>& data,

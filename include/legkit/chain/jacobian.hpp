@@ -47,13 +47,20 @@ void tip_jacobian(const Data<Chain_, Scalar_>& data, Eigen::MatrixBase<Derived>&
 }
 
 /// Forward kinematics at q, then the tip Jacobian. Returns the tip pose.
+/// FK is inlined in double and called in float, whichever was faster
+/// (legkit_bench, FUmanoid leg: double 120 ns called, 95 ns inlined; float
+/// 63 ns called, 67 ns inlined; OP3 the same way or even).
 template <class Chain_, class Scalar_, class DerivedQ, class DerivedJ>
 LEGKIT_FLATTEN const Pose<Scalar_>& jacobian(const Model<Chain_, Scalar_>& model, Data<Chain_, Scalar_>& data,
                               const Eigen::MatrixBase<DerivedQ>& q,
                               Eigen::MatrixBase<DerivedJ>& J) noexcept {
-  const Pose<Scalar_>& X = forward_kinematics(model, data, q);
+  if constexpr (std::is_same_v<Scalar_, float>) {
+    detail::forward_kinematics_call(model, data, q);
+  } else {
+    forward_kinematics(model, data, q);
+  }
   tip_jacobian(data, J);
-  return X;
+  return data.X_BaseTip();
 }
 
 }  // namespace legkit
