@@ -9,6 +9,7 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <random>
 
 using namespace legkit;
@@ -77,8 +78,11 @@ TEST_CASE("Quaternion and axis-angle forms equal Eigen's conversions; off matric
   }
   MESSAGE("quaternion " << worst_q << ", axis-angle " << worst_aa << ", projected: orthonormal to " << worst_orth
                         << ", " << worst_near << " from the rotation");
-  CHECK(worst_q <= 4e-16);
-  CHECK(worst_aa <= 8e-16);
+  // Rounding level: a few ulp of the unit entries (0 on x86-64, where the
+  // scalar code sums in the order of Eigen's SSE2 code; ~6 ulp on ARM).
+  const double rounding = 16 * std::numeric_limits<double>::epsilon();
+  CHECK(worst_q <= rounding);
+  CHECK(worst_aa <= rounding);
   CHECK(worst_orth <= 4e-15);
   CHECK(worst_near <= 1e-6);
   // A reflection and a scaled rotation are no rotations: invalid, the identity.
