@@ -195,7 +195,7 @@ namespace detail {
 /// spilled them (float CoM of the FUmanoid leg 1445 instructions, about 1220
 /// with the call).
 template <class Chain_, class Scalar_, class Derived>
-[[gnu::noinline]] const Pose<Scalar_>& forward_kinematics_call(const Model<Chain_, Scalar_>& model,
+LEGKIT_NOINLINE const Pose<Scalar_>& forward_kinematics_call(const Model<Chain_, Scalar_>& model,
                                                                Data<Chain_, Scalar_>& data,
                                                                const Eigen::MatrixBase<Derived>& q) noexcept {
   return forward_kinematics(model, data, q);

@@ -252,21 +252,18 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
         dq(k) = S(0);
       }
     }
-    const bool solved = detail::cholesky_solve(A, dq);
-    S step(0);  // the largest joint step; a NaN sticks
-    for (int k = 0; k < N; ++k) {
-      using std::abs;
-      const S a = abs(dq(k));
-      if (a > step || !(a == a)) step = a;
-      if (!(step == step)) break;
-    }
-    if (!solved || !detail::is_finite(step)) {
+    if (!detail::cholesky_solve(A, dq) || !detail::all_finite(dq)) {
       lambda *= S(10);
       continue;
     }
+    S step(0);  // the largest joint step, shortened to max_step
+    for (int k = 0; k < N; ++k) {
+      using std::abs;
+      step = abs(dq(k)) > step ? abs(dq(k)) : step;
+    }
     const S shrink = step > options.max_step ? options.max_step / step : S(1);
     Q q_step;
-    for (int k = 0; k < N; ++k) q_step(k) = result.q(k) + (step > options.max_step ? dq(k) * shrink : dq(k));
+    for (int k = 0; k < N; ++k) q_step(k) = result.q(k) + dq(k) * shrink;  // ·1 is exact
     const Q q_new = model.clamp(q_step);
     result.iterations = it + 1;
     forward_kinematics(model, data, q_new);

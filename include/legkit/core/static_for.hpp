@@ -26,6 +26,15 @@
 #else
 #define LEGKIT_FLATTEN
 #endif
+/// On a function that must stay a call (e.g. FK below the CoM pass, where
+/// inlining it made the compiler spill; chain/forward_kinematics.hpp).
+#if defined(__GNUC__) || defined(__clang__)
+#define LEGKIT_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define LEGKIT_NOINLINE __declspec(noinline)
+#else
+#define LEGKIT_NOINLINE
+#endif
 
 namespace legkit::detail {
 
