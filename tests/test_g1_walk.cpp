@@ -14,6 +14,8 @@
 using namespace legkit;
 namespace g1 = legkit::unitree_g1;
 
+static_assert(legkit::gait::WalkerRobot<legkit::unitree_g1::WalkAdaptor<double>>);
+static_assert(legkit::gait::WalkerRobot<legkit::unitree_g1::WalkAdaptor<float>>);
 template class legkit::unitree_g1::WalkAdaptor<double>;
 template class legkit::unitree_g1::WalkAdaptor<float>;
 template class legkit::gait::Walker<legkit::unitree_g1::WalkAdaptor<double>>;

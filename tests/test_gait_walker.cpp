@@ -18,6 +18,13 @@
 using namespace legkit;
 using namespace legkit::gait;
 
+// The adaptors model the walker's robot concept (checked here, not in their
+// headers, so that units which include them pay no instantiation for it).
+static_assert(WalkerRobot<fumanoid::WalkAdaptor<double>>);
+static_assert(WalkerRobot<fumanoid::WalkAdaptor<float>>);
+static_assert(WalkerRobot<op3::WalkAdaptor<double>>);
+static_assert(WalkerRobot<op3::WalkAdaptor<float>>);
+
 template class legkit::gait::Walker<fumanoid::WalkAdaptor<float>>;
 template class legkit::gait::Walker<fumanoid::WalkAdaptor<double>>;
 template class legkit::gait::Walker<op3::WalkAdaptor<double>>;

@@ -101,7 +101,4 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
   LegIkOptions<Scalar_> options_;
 };
 
-static_assert(gait::WalkerRobot<WalkAdaptor<double>>);
-static_assert(gait::WalkerRobot<WalkAdaptor<float>>);
-
 }  // namespace legkit::fumanoid

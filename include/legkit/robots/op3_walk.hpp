@@ -95,7 +95,4 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
   LegIk<Scalar_> ik_[2];
 };
 
-static_assert(gait::WalkerRobot<WalkAdaptor<double>>);
-static_assert(gait::WalkerRobot<WalkAdaptor<float>>);
-
 }  // namespace legkit::op3

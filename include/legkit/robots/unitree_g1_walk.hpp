@@ -123,7 +123,4 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
   LegIk<LegChain, Scalar_> ik_[2];
 };
 
-static_assert(gait::WalkerRobot<WalkAdaptor<double>>);
-static_assert(gait::WalkerRobot<WalkAdaptor<float>>);
-
 }  // namespace legkit::unitree_g1

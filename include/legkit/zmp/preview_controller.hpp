@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -53,6 +54,86 @@ struct PreviewStep {
   [[nodiscard]] bool ok() const noexcept { return error == ZmpError::none; }
 };
 
+namespace detail {
+
+/// The model and the gains of the augmented system (e(k), Δx(k)) with input
+/// Δu(k) (Katayama 1985), in the design scalar D. Why a function template of
+/// its own: inside PreviewController::create these double expressions did not
+/// depend on the controller's scalar, so every unit including this header
+/// compiled them (0.3 s of GCC), even one that never builds a preview controller.
+template <class D>
+struct PreviewDesign {
+  CartTableModel<D> model;
+  D Gi;
+  Eigen::Matrix<D, 1, 3> Gx;
+  Eigen::Matrix<D, Eigen::Dynamic, 1> Gp;
+  Eigen::Matrix<D, 4, 4> P;
+  D dare_residual;
+  int dare_iterations;
+};
+
+/// Checks cfg and designs in D (D, whatever the controller's scalar S; a
+/// template parameter so that the body stays uncompiled until used). Errors:
+/// those of PreviewController::create but bad_magnitude of the gains. Cost: one
+/// DARE of the 4×4 system, then N gain products; allocates Gp once.
+template <class D, class S>
+[[nodiscard]] Result<PreviewDesign<D>> design_preview(const PreviewConfig<S>& cfg) {
+  using std::isfinite;
+  const auto model_d = CartTableModel<D>::create(
+      D(cfg.dt_s), D(cfg.com_height_m), D(cfg.gravity_mps2));
+  if (!model_d) return model_d.error();
+  const D qe = D(cfg.weight_zmp_error), qx = D(cfg.weight_state);
+  const D r = D(cfg.weight_jerk);
+  if (!(isfinite(qe) && isfinite(qx) && isfinite(r)) || qe < 0 || qx < 0 || !(r > 0))
+    return ZmpError::bad_weights;
+  const auto in_band = [](D w, bool zero_ok) { return (zero_ok && w == D(0)) || (w >= D(1e-12) && w <= D(1e12)); };
+  if (!in_band(qe, true) || !in_band(qx, true) || !in_band(r, false)) return ZmpError::bad_magnitude;
+  const D n_real = D(cfg.preview_s) / D(cfg.dt_s);
+  if (!isfinite(n_real) || n_real < D(0.5) || n_real > D(1e5)) return ZmpError::bad_horizon;
+  const int N = int(std::lround(n_real));
+
+  const CartTableModel<D>& m = *model_d;
+  using Mat4 = Eigen::Matrix<D, 4, 4>;
+  using Vec4 = Eigen::Matrix<D, 4, 1>;
+  Mat4 At = Mat4::Zero();  // augmented state (e(k), Δx(k)), input Δu(k)
+  At(0, 0) = D(1);
+  At.template block<1, 3>(0, 1) = m.C * m.A;
+  At.template block<3, 3>(1, 1) = m.A;
+  Vec4 Bt;
+  Bt(0) = m.C.dot(m.B);
+  Bt.template tail<3>() = m.B;
+  Mat4 Qt = Mat4::Zero();
+  Qt(0, 0) = qe;
+  Qt.template block<3, 3>(1, 1) = qx * Eigen::Matrix<D, 3, 3>::Identity();
+  Eigen::Matrix<D, 1, 1> Rt;
+  Rt(0, 0) = r;
+  Eigen::Matrix<D, 4, 3> Ft;
+  Ft.row(0) = m.C * m.A;
+  Ft.template bottomRows<3>() = m.A;
+  const Vec4 It = Vec4::UnitX();
+
+  const auto dare = solve_dare<D, 4, 1>(At, Bt, Qt, Rt);
+  if (!dare) return dare.error();
+  const Mat4& P = dare->P;
+  const D s_inv = D(1) / (r + Bt.dot(P * Bt));
+  const Eigen::Matrix<D, 1, 4> BtP = Bt.transpose() * P;
+  const D Gi = s_inv * BtP.dot(It);
+  const Eigen::Matrix<D, 1, 3> Gx = s_inv * BtP * Ft;
+  const Mat4 Ac = At - Bt * (s_inv * BtP * At);
+  Eigen::Matrix<D, Eigen::Dynamic, 1> Gp(N);
+  Gp(0) = -Gi;
+  Vec4 X = -Ac.transpose() * P * It;
+  for (int j = 1; j < N; ++j) {
+    Gp(j) = s_inv * Bt.dot(X);
+    X = Ac.transpose() * X;
+  }
+  if (!std::isfinite(Gi) || !Gx.allFinite() || !Gp.allFinite())
+    return ZmpError::riccati_not_converged;
+  return PreviewDesign<D>{m, Gi, Gx, std::move(Gp), P, dare->relative_residual, dare->iterations};
+}
+
+}  // namespace detail
+
 /// Immutable gains of the preview controller; one object serves both axes.
 /// Construction (create) solves the DARE in double whatever Scalar_ is, then
 /// casts; it allocates G_p once. step() does not allocate and never throws.
@@ -75,70 +156,24 @@ class PreviewController {
   /// Cost: O(N) time and memory (at most 60 doublings of 4×4 matrices, then N
   /// gain products; N <= 10^5, i.e. at most 0.8 MB), allocates G_p once.
   [[nodiscard]] static Result<PreviewController> create(const PreviewConfig<Scalar>& cfg) {
-    using std::isfinite;
-    const auto model_d = CartTableModel<double>::create(
-        double(cfg.dt_s), double(cfg.com_height_m), double(cfg.gravity_mps2));
-    if (!model_d) return model_d.error();
-    const double qe = double(cfg.weight_zmp_error), qx = double(cfg.weight_state);
-    const double r = double(cfg.weight_jerk);
-    if (!(isfinite(qe) && isfinite(qx) && isfinite(r)) || qe < 0 || qx < 0 || !(r > 0))
-      return ZmpError::bad_weights;
-    const auto in_band = [](double w, bool zero_ok) { return (zero_ok && w == 0.0) || (w >= 1e-12 && w <= 1e12); };
-    if (!in_band(qe, true) || !in_band(qx, true) || !in_band(r, false)) return ZmpError::bad_magnitude;
-    const double n_real = double(cfg.preview_s) / double(cfg.dt_s);
-    if (!isfinite(n_real) || n_real < 0.5 || n_real > 1e5) return ZmpError::bad_horizon;
-    const int N = int(std::lround(n_real));
-
-    const CartTableModel<double>& m = *model_d;
-    using Mat4 = Eigen::Matrix<double, 4, 4>;
-    using Vec4 = Eigen::Matrix<double, 4, 1>;
-    Mat4 At = Mat4::Zero();  // augmented state (e(k), Δx(k)), input Δu(k)
-    At(0, 0) = 1.0;
-    At.block<1, 3>(0, 1) = m.C * m.A;
-    At.block<3, 3>(1, 1) = m.A;
-    Vec4 Bt;
-    Bt(0) = m.C.dot(m.B);
-    Bt.tail<3>() = m.B;
-    Mat4 Qt = Mat4::Zero();
-    Qt(0, 0) = qe;
-    Qt.block<3, 3>(1, 1) = qx * Eigen::Matrix3d::Identity();
-    Eigen::Matrix<double, 1, 1> Rt;
-    Rt(0, 0) = r;
-    Eigen::Matrix<double, 4, 3> Ft;
-    Ft.row(0) = m.C * m.A;
-    Ft.bottomRows<3>() = m.A;
-    const Vec4 It = Vec4::UnitX();
-
-    const auto dare = solve_dare<double, 4, 1>(At, Bt, Qt, Rt);
-    if (!dare) return dare.error();
-    const Mat4& P = dare->P;
-    const double s_inv = 1.0 / (r + Bt.dot(P * Bt));
-    const Eigen::Matrix<double, 1, 4> BtP = Bt.transpose() * P;
-    const double Gi = s_inv * BtP.dot(It);
-    const Eigen::Matrix<double, 1, 3> Gx = s_inv * BtP * Ft;
-    const Mat4 Ac = At - Bt * (s_inv * BtP * At);
-    Eigen::VectorXd Gp(N);
-    Gp(0) = -Gi;
-    Vec4 X = -Ac.transpose() * P * It;
-    for (int j = 1; j < N; ++j) {
-      Gp(j) = s_inv * Bt.dot(X);
-      X = Ac.transpose() * X;
-    }
-    if (!std::isfinite(Gi) || !Gx.allFinite() || !Gp.allFinite())
-      return ZmpError::riccati_not_converged;
+    const auto design = detail::design_preview<double>(cfg);
+    if (!design) return design.error();
+    const auto Gi = design->Gi;
+    const auto& Gx = design->Gx;
+    const auto& Gp = design->Gp;
 
     PreviewController c;
-    c.model_ = m.cast<Scalar>();
+    c.model_ = design->model.template cast<Scalar>();
     // The design is in double; a gain beyond the scalar's range would be inf in float.
     const double largest = double(std::numeric_limits<Scalar>::max()) * 1e-6;
     if (!(std::abs(Gi) <= largest) || !(Gx.cwiseAbs().maxCoeff() <= largest) || !(Gp.cwiseAbs().maxCoeff() <= largest))
       return ZmpError::bad_magnitude;
     c.Gi_ = Scalar(Gi);
-    c.Gx_ = Gx.cast<Scalar>();
-    c.Gp_ = Gp.cast<Scalar>();
-    c.P_ = P;
-    c.dare_residual_ = dare->relative_residual;
-    c.dare_iterations_ = dare->iterations;
+    c.Gx_ = Gx.template cast<Scalar>();
+    c.Gp_ = Gp.template cast<Scalar>();
+    c.P_ = design->P;
+    c.dare_residual_ = design->dare_residual;
+    c.dare_iterations_ = design->dare_iterations;
     return c;
   }
 
