@@ -89,6 +89,28 @@ template <class S, int N> bool cholesky_solve(Mat<S, N, N>& A, Vec<S, N>& b) noe
   return true;
 }
 
+/// g = Jᵀe and H = JᵀJ as plain loops (H's lower triangle, mirrored). Why
+/// not Eigen's products: they cost about 0.25 s of compile time in every unit
+/// that uses solve_ik, and half of H's dot products are redundant.
+template <class S, int R, int N>
+void transpose_times(const Mat<S, R, N>& J, const Mat<S, R, 1>& e, Vec<S, N>& g) noexcept {
+  for (int k = 0; k < N; ++k) {
+    S x(0);
+    for (int r = 0; r < R; ++r) x += J(r, k) * e(r);
+    g(k) = x;
+  }
+}
+template <class S, int R, int N> void gram(const Mat<S, R, N>& J, Mat<S, N, N>& H) noexcept {
+  for (int k = 0; k < N; ++k) {
+    for (int m = 0; m <= k; ++m) {
+      S h(0);
+      for (int r = 0; r < R; ++r) h += J(r, k) * J(r, m);
+      H(k, m) = h;
+      H(m, k) = h;
+    }
+  }
+}
+
 template <class S> struct StackError {
   S cost{};
   S position{};
@@ -215,7 +237,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
   // locked) that sits at a limit further out; otherwise singular.
   const auto stuck_status = [&] {
     Q g_now;
-    g_now.noalias() = J.transpose() * e;
+    detail::transpose_times(J, e, g_now);
     for (int k = 0; k < N; ++k) {
       if (((options.locked >> k) & 1ull) != 0) continue;
       if ((result.q(k) <= model.q_lower(k) && g_now(k) < S(0)) || (result.q(k) >= model.q_upper(k) && g_now(k) > S(0)))
@@ -230,8 +252,8 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
       break;
     }
     if (!linearised) {
-      g.noalias() = J.transpose() * e;  // descent direction of the cost
-      H.noalias() = J.transpose() * J;
+      detail::transpose_times(J, e, g);  // descent direction of the cost
+      detail::gram(J, H);
       // Active set: a joint at a limit that the step would push further out stays put.
       for (int k = 0; k < N; ++k)
         frozen(k) = ((options.locked >> k) & 1ull) != 0 ||
