@@ -60,7 +60,7 @@ namespace detail {
 /// Δu(k) (Katayama 1985), in the design scalar D. Why a function template of
 /// its own: inside PreviewController::create these double expressions did not
 /// depend on the controller's scalar, so every unit including this header
-/// compiled them (0.3 s of GCC), even one that never builds a preview controller.
+/// compiled them (0.15 s of GCC), even one that never builds a preview controller.
 template <class D>
 struct PreviewDesign {
   CartTableModel<D> model;
@@ -72,7 +72,7 @@ struct PreviewDesign {
   int dare_iterations;
 };
 
-/// Checks cfg and designs in D (D, whatever the controller's scalar S; a
+/// Checks cfg and designs in D (double, whatever the controller's scalar S; a
 /// template parameter so that the body stays uncompiled until used). Errors:
 /// those of PreviewController::create but bad_magnitude of the gains. Cost: one
 /// DARE of the 4×4 system, then N gain products; allocates Gp once.
