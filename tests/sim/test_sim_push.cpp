@@ -36,3 +36,29 @@ TEST_CASE("push test: the recommended stabilisers survive more 3.5 J pushes than
                               << survived_best << " with the recommended ones");
   CHECK(survived_best > survived_none);
 }
+
+TEST_CASE("push test: gait_at reads the undisturbed walk's gait: one step per swing leg, progress rising through each") {
+  const sim::PushTest best(sim::PushGait::forward, sim::recommended_stabilizer());
+  REQUIRE(best.baseline_walks());
+  // Over two gait cycles after the window's start (4 steps at 4 steps/s): the
+  // swing leg changes at each step's end, the progress restarts there and
+  // otherwise never falls, and stays in [0, 1].
+  int changes = 0;
+  std::pair<int, double> last = best.gait_at(sim::PushTest::window_start_s);
+  for (double t = sim::PushTest::window_start_s + 0.005; t < sim::PushTest::window_start_s + 1.0; t += 0.005) {
+    const std::pair<int, double> g = best.gait_at(t);
+    CAPTURE(t);
+    CHECK(g.second >= 0.0);
+    CHECK(g.second <= 1.0);
+    CHECK((g.first == 0 || g.first == 1));
+    if (g.first != last.first) {
+      ++changes;
+      CHECK(g.second < 0.5);  // a new step begins near its start
+    } else {
+      CHECK(g.second >= last.second);
+    }
+    last = g;
+  }
+  CHECK(changes >= 3);
+  CHECK(changes <= 5);
+}

@@ -76,6 +76,13 @@ PushTest::PushTest(PushGait gait, std::optional<StabilizerSetup> stabilizer)
   log_ = std::move(r.log);
 }
 
+std::pair<int, double> PushTest::gait_at(double t) const {
+  std::pair<int, double> g{0, 0.0};
+  for (const WalkLogRow& row : log_)
+    if (row.t <= t) g = {row.swing, row.step_progress};
+  return g;
+}
+
 PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkResult* detail,
                            const std::string& csv_path, const RenderOptions* render) const {
   PushOutcome o;

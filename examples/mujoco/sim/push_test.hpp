@@ -8,6 +8,7 @@
 #include "walk_runner.hpp"
 
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ class PushTest {
                                  const std::string& csv_path = {}, const RenderOptions* render = nullptr) const;
   /// The undisturbed walk survived as long as a push run lasts.
   [[nodiscard]] bool baseline_walks() const { return baseline_ok_; }
+  /// The walker's swing leg (0 left, 1 right) and its step progress at time t
+  /// of the undisturbed walk: where a push at t finds the gait (a pushed run is
+  /// the same walk until its impact).
+  [[nodiscard]] std::pair<int, double> gait_at(double t) const;
 
  private:
   [[nodiscard]] WalkSetup setup(double duration_s) const;
