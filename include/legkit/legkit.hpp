@@ -7,6 +7,7 @@
 #include "legkit/core/pose.hpp"
 #include "legkit/core/rotation.hpp"
 #include "legkit/core/scalar.hpp"
+#include "legkit/core/small_linear.hpp"
 #include "legkit/core/static_for.hpp"
 
 // chain

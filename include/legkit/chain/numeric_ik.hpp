@@ -6,6 +6,7 @@
 #pragma once
 
 #include "legkit/chain/ik_tasks.hpp"
+#include "legkit/core/small_linear.hpp"
 
 #include <type_traits>
 
@@ -61,55 +62,6 @@ template <class Scalar_, int Dof> struct IkResult {
 };
 
 namespace detail {
-
-/// Solves A x = b for a symmetric positive definite A in place (Cholesky,
-/// plain loops: fixed size, no allocation, cheap to compile). Returns false
-/// if A is not positive definite.
-template <class S, int N> bool cholesky_solve(Mat<S, N, N>& A, Vec<S, N>& b) noexcept {
-  using std::sqrt;
-  for (int j = 0; j < N; ++j) {
-    S d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > S(0))) return false;
-    A(j, j) = sqrt(d);
-    for (int i = j + 1; i < N; ++i) {
-      S x = A(i, j);
-      for (int k = 0; k < j; ++k) x -= A(i, k) * A(j, k);
-      A(i, j) = x / A(j, j);
-    }
-  }
-  for (int i = 0; i < N; ++i) {  // L y = b
-    for (int k = 0; k < i; ++k) b(i) -= A(i, k) * b(k);
-    b(i) /= A(i, i);
-  }
-  for (int i = N - 1; i >= 0; --i) {  // L^T x = y
-    for (int k = i + 1; k < N; ++k) b(i) -= A(k, i) * b(k);
-    b(i) /= A(i, i);
-  }
-  return true;
-}
-
-/// g = Jᵀe and H = JᵀJ as plain loops (H's lower triangle, mirrored). Why
-/// not Eigen's products: they cost about 0.25 s of compile time in every unit
-/// that uses solve_ik, and half of H's dot products are redundant.
-template <class S, int R, int N>
-void transpose_times(const Mat<S, R, N>& J, const Mat<S, R, 1>& e, Vec<S, N>& g) noexcept {
-  for (int k = 0; k < N; ++k) {
-    S x(0);
-    for (int r = 0; r < R; ++r) x += J(r, k) * e(r);
-    g(k) = x;
-  }
-}
-template <class S, int R, int N> void gram(const Mat<S, R, N>& J, Mat<S, N, N>& H) noexcept {
-  for (int k = 0; k < N; ++k) {
-    for (int m = 0; m <= k; ++m) {
-      S h(0);
-      for (int r = 0; r < R; ++r) h += J(r, k) * J(r, m);
-      H(k, m) = h;
-      H(m, k) = h;
-    }
-  }
-}
 
 template <class S> struct StackError {
   S cost{};

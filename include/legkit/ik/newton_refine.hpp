@@ -4,8 +4,7 @@
 #pragma once
 
 #include "legkit/chain/jacobian.hpp"
-
-#include <Eigen/Cholesky>
+#include "legkit/core/small_linear.hpp"
 
 namespace legkit {
 
@@ -44,9 +43,12 @@ RefineResult<Scalar_> newton_refine(const Model<Chain_, Scalar_>& model, Data<Ch
     if (out.converged || out.steps >= max_steps) return out;
     tip_jacobian(data, J);
     // Damped least squares with a tiny λ: Newton's step where J is regular, bounded at the straight leg.
-    Mat<S, 6, 6> A = J.transpose() * J;
-    A.diagonal().array() += damping * damping;
-    const Vec<S, 6> dq = A.ldlt().solve(J.transpose() * e);
+    Mat<S, 6, 6> A;
+    detail::gram(J, A);
+    for (int k = 0; k < 6; ++k) A(k, k) += damping * damping;
+    Vec<S, 6> dq;
+    detail::transpose_times(J, e, dq);
+    if (!detail::cholesky_solve(A, dq)) return out;  // not positive definite: no step
     const S step = dq.template lpNorm<Eigen::Infinity>();
     if (!detail::is_finite(step) || step > max_step) return out;
     q += dq;
