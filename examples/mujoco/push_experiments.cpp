@@ -43,6 +43,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sim = legkit::sim;
@@ -106,6 +107,14 @@ std::vector<Config> configs() {
 /// The sagittal ankle strategy only where it has something to do: pushes from the front and the back.
 bool for_direction(const Config& c, sim::PushFrom from) {
   return c.stabilizer && c.stabilizer->sagittal_ankle ? from == sim::PushFrom::front : true;
+}
+
+/// Push k of seed set `base`: its impact phase (uniform over the gait cycle,
+/// seed base + k) and side (the pair's first for even k).
+std::pair<double, sim::PushFrom> push_k(unsigned base, int k, const std::pair<sim::PushFrom, sim::PushFrom>& dir) {
+  std::mt19937 rng(base + static_cast<unsigned>(k));
+  const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  return {phase, k % 2 == 0 ? dir.first : dir.second};
 }
 
 std::string pct(int ok, int n) {
@@ -183,8 +192,8 @@ void tilt_and_arms(Report& rep, int runs, double offset_deg) {
 /// one 3.5 J push from the left (in place, push 0 of the table: seed 7000),
 /// without and with the recommended stabilisers: CSV, gnuplot script, PNG in dir.
 int render(const std::string& dir) {
-  std::mt19937 rng(7000U);  // the plot's push: seed 7000, from the left, 3.5 J, in place
-  const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  // The plot's push: push 0 of the table (seed 7000, from the left), 3.5 J, in place.
+  const double phase = push_k(7000, 0, {sim::PushFrom::left, sim::PushFrom::right}).first;
   std::array<sim::WalkResult, 2> res;
   const char* names[2] = {"push_none", "push_stabilised"};
   const char* captions[2] = {"3.5 J push, no stabiliser", "3.5 J push, ankle + capture point"};
@@ -215,8 +224,7 @@ int render(const std::string& dir) {
 }
 
 int plot(const std::string& dir) {
-  std::mt19937 rng(7000U);
-  const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  const double phase = push_k(7000, 0, {sim::PushFrom::left, sim::PushFrom::right}).first;
   const std::string csv = dir + "/push_3p5J.csv", gp = dir + "/push_3p5J.gp", png = dir + "/push_3p5J.png";
   std::array<sim::WalkResult, 2> res;
   std::array<sim::PushOutcome, 2> out;
@@ -297,12 +305,9 @@ void phases(Report& rep, int runs, double energy_J, const std::string& only_conf
       int all_ok = 0, all_n = 0;
       for (const unsigned base : seed_sets) {
         for (int k = 0; k < runs; ++k) {
-          std::mt19937 rng(base + static_cast<unsigned>(k));
-          const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-          const sim::PushFrom from = k % 2 == 0 ? sim::PushFrom::left : sim::PushFrom::right;
+          const auto [phase, from] = push_k(base, k, {sim::PushFrom::left, sim::PushFrom::right});
           const sim::PushOutcome o = test.push(energy_J, from, phase);
-          const double t = o.hit ? o.impact_s : sim::PushTest::window_start_s + phase * 0.5;
-          const auto [swing, progress] = test.gait_at(t);
+          const auto [swing, progress] = test.gait_at(o.hit ? o.impact_s : o.planned_s);
           // A push from the left drives the robot to the right: toward the right foot's side.
           const bool toward_swing = (from == sim::PushFrom::left) == (swing == 1);
           const int cell = (toward_swing ? 0 : 2) + (progress < 0.5 ? 0 : 1);
@@ -439,9 +444,7 @@ int main(int argc, char** argv) {
         for (std::size_t ci = 0; ci < cs.size(); ++ci) {
           int ok = 0, n = 0;
           for (int k = 0; k < runs; ++k) {
-            std::mt19937 rng(seed_base + static_cast<unsigned>(k));
-            const double phase = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-            const sim::PushFrom from = k % 2 == 0 ? dir.first : dir.second;
+            const auto [phase, from] = push_k(seed_base, k, dir);
             const std::string path = csv.empty() ? std::string() : csv + "_" + std::to_string(ci) + "_" + std::to_string(k) + ".csv";
             const sim::PushOutcome o = tests[ci].push(E, from, phase, nullptr, path);
             if (verbose)

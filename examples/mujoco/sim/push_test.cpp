@@ -125,6 +125,7 @@ PushOutcome PushTest::push(double energy_J, PushFrom from, double phase, WalkRes
   o.hit = r.push_hit;
   o.energy_J = r.push_energy_J;
   o.impact_s = r.push_time_s;
+  o.planned_s = t_hit;
   const bool fell = r.fell || r.walker_fallen;
   if (fell) o.fall_s = r.walker_fallen ? (r.fell ? std::min(r.fall_time_s, r.walker_fallen_s) : r.walker_fallen_s) : r.fall_time_s;
   o.survived = o.hit && !fell;

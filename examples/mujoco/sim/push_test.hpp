@@ -39,6 +39,7 @@ struct PushOutcome {
   bool survived = false;   ///< hit, and no fall within survive_s after it
   double energy_J = 0.0;   ///< measured at impact
   double impact_s = 0.0;
+  double planned_s = 0.0;  ///< when the impact was planned (the phase's time in the undisturbed walk)
   double fall_s = -1.0;    ///< when it fell (−1: it did not)
   double phase = 0.0;      ///< the impact's place in the gait cycle, [0, 1)
 };
