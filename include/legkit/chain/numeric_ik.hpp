@@ -46,6 +46,15 @@ template <class Scalar_> struct IkOptions {
   /// in a local minimum (e.g. against a joint limit); the best result wins.
   /// For a hard per-frame budget from a warm seed, 0.
   int restarts = 4;
+  /// Share of each joint's range by which the caller's seed is first moved
+  /// inside the limits (0: taken as it is). For a cold seed (no previous
+  /// solution, e.g. q = 0): a knee seeded straight sits on a singularity, and
+  /// often on its limit, where the first steps cannot tell which way it bends
+  /// and the descent ends held by that limit; 0.2 starts it bent. Measured
+  /// from q = 0 on 10^4 targets with 0 restarts (test_ik_cold_seed): the OP3's
+  /// leg 81 % -> 99.7 %, random legs 78 % -> 96 %, the G1's 51 % -> 70 %.
+  /// Keep 0 for warm seeds: moving them costs steps. Infinite limits: no move.
+  Scalar_ seed_margin = Scalar_(0);
   /// Bit k set: DoF k stays at its seed value (e.g. the FUmanoid's HIP_PITCH
   /// and FOOT_PITCH, held constant by the walker, thesis §5.1).
   unsigned long long locked = 0;
@@ -266,6 +275,25 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
   return result;
 }
 
+/// q with every joint (not locked) moved at least options.seed_margin of its
+/// range inside its limits (finite limits only; NaN stays NaN and is refused
+/// by the descent).
+template <class Chain_, class S>
+Vec<S, Chain_::dof> inside_margin(const Model<Chain_, S>& model, Vec<S, Chain_::dof> q,
+                                  const IkOptions<S>& options) noexcept {
+  const S f = options.seed_margin;
+  if (!(f > S(0))) return q;
+  const S share = f < S(0.5) ? f : S(0.5);
+  for (int k = 0; k < Chain_::dof; ++k) {
+    const S lo = model.q_lower(k), hi = model.q_upper(k);
+    if (((options.locked >> k) & 1ull) != 0 || !detail::is_finite(lo) || !detail::is_finite(hi) || !(lo <= hi)) continue;
+    const S a = lo + share * (hi - lo), b = hi - share * (hi - lo);
+    if (q(k) < a) q(k) = a;
+    else if (q(k) > b) q(k) = b;
+  }
+  return q;
+}
+
 /// The k-th spread seed: a golden-ratio sequence per joint inside the limits.
 template <class Chain_, class S> Vec<S, Chain_::dof> spread_seed(const Model<Chain_, S>& model, int k) noexcept {
   Vec<S, Chain_::dof> q;
@@ -291,7 +319,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
                                         Data<Chain_, Scalar_>& data,
                                         const Eigen::MatrixBase<DerivedQ>& q_seed,
                                         const IkOptions<Scalar_>& options, const Tasks&... tasks) noexcept {
-  const Vec<Scalar_, Chain_::dof> seed = q_seed;
+  const Vec<Scalar_, Chain_::dof> seed = detail::inside_margin(model, Vec<Scalar_, Chain_::dof>(q_seed), options);
   IkResult<Scalar_, Chain_::dof> best = detail::solve_ik_once(model, data, seed, options, tasks...);
   int iterations = best.iterations;
   for (int k = 0; k < options.restarts && best.status != IkStatus::converged &&
