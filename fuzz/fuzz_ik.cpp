@@ -80,6 +80,7 @@ template <class Chain, class S> void leg(Input& in, legkit::ChainGeometry<Chain,
   legkit::PoseTask<S> task;
   task.X_target = target<S>(in, X0);
   if (in.flag()) o.seed_margin = in.number<S>(-1.0, 1.0);  // read last: the corpus' earlier fields keep their meaning
+  if (in.flag()) o.restart_candidates = in.integer(-4, 80);
   const auto r = legkit::solve_ik(model, data, seed, o, task);
   LEGKIT_FUZZ_REQUIRE(inside(r.q, model.q_lower, model.q_upper));
   if (r.ok()) {

@@ -31,6 +31,16 @@ TEST_CASE_TEMPLATE("No heap allocation in FK, Jacobians, CoM, CoM Jacobian, nume
   ComTask<S> com;
   IkOptions<S> options;
   S sink(0);
+  // A target held by a limit: the restarts run, from ranked spread seeds, and the seed margin moves the seed.
+  auto narrow = fumanoid::leg_geometry<double>(fumanoid::Side::left);
+  narrow.joints[0].limits = {-0.1, 0.1};
+  const Model<fumanoid::LegChain, S> held_model(narrow);
+  auto q_held = fumanoid::nominal_stance<S>();
+  q_held(fumanoid::HIP_YAW) = S(0.5);
+  PoseTask<S> held;
+  held.X_target = forward_kinematics(held_model, data, q_held);
+  IkOptions<S> held_options;
+  held_options.seed_margin = S(0.2);
 
   const auto seen = count_allocations([&] {
       for (const auto& q : qs) {
@@ -43,6 +53,9 @@ TEST_CASE_TEMPLATE("No heap allocation in FK, Jacobians, CoM, CoM Jacobian, nume
         const auto r = solve_ik(model, data, q0, options, pose);
         const auto r2 = solve_ik(model, data, q0, options, pose, com);
         sink += r.q.sum() + r2.q.sum();
+        const auto r3 = solve_ik(held_model, data, q0, held_options, held);
+        REQUIRE(r3.status == IkStatus::joint_limit);
+        sink += r3.q.sum();
         sink += center_of_mass(robot, bdata, q, q0).sum();
         com_jacobian(robot, bdata, Jl, Jr);
         sink += Jl.sum() + Jr.sum();

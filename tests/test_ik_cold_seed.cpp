@@ -3,7 +3,9 @@
 // leg, on seeded random six-revolute legs and on the G1's, every converged
 // answer is at its target on the chain, every q inside the limits, and the
 // margin converges more often than the raw seed (whose straight knee is
-// singular, on the OP3 also on its limit). Figures: MESSAGE lines;
+// singular, on the OP3 also on its limit); with restarts, seeds ranked by
+// their task error (IkOptions::restart_candidates) find more targets than the
+// spread seeds in turn. Figures: MESSAGE lines;
 // LEGKIT_COLD_SEED_TARGETS=N sets the targets per leg (default 10^4 double, a
 // fifth of it float).
 #include "legkit/chain/numeric_ik.hpp"
@@ -41,14 +43,15 @@ struct Rate {
 /// n targets (q uniform in the limits, double FK) solved from q = 0 with 0
 /// restarts and the given seed margin; every ok answer re-checked in double.
 template <class C, class S>
-Rate cold_seed(const ChainGeometry<C, double>& g, int n, unsigned seed, S margin) {
+Rate cold_seed(const ChainGeometry<C, double>& g, int n, unsigned seed, S margin, int restarts = 0, int candidates = 0) {
   const Model<C, double> truth(g);
   const Model<C, S> model(g);
   Data<C, double> dd;
   Data<C, S> d;
   std::mt19937 rng(seed);
   IkOptions<S> o;
-  o.restarts = 0;
+  o.restarts = restarts;
+  o.restart_candidates = candidates;
   o.seed_margin = margin;
   o.tolerance_position = o.tolerance_rotation = S(Tol<S>::ik);
   Rate r;
@@ -149,4 +152,51 @@ TEST_CASE("seed_margin moves only the seed: locked joints, infinite limits and N
   const auto r = solve_ik(model, d, q, o, task);  // a NaN seed is refused, margin or not
   CHECK(r.status == IkStatus::invalid_input);
   CHECK(detail::all_finite(r.q));
+}
+
+TEST_CASE_TEMPLATE("Restarts from ranked spread seeds (restart_candidates) find more targets than the seeds in turn", S,
+                   float, double) {
+  using YawRollPitch = Chain<Revolute<Axis::Z>, Revolute<Axis::X>, Revolute<Axis::Y>, Revolute<Axis::Y>,
+                             Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
+  const int n = targets(sizeof(S) == 4) / 20;
+  std::mt19937 rng(41);
+  Rate in_turn, ranked;
+  for (int c = 0; c < 20; ++c) {
+    const auto g = legkit::testing::random_leg<YawRollPitch>(rng, c % 2 == 0);
+    const Rate a = cold_seed<YawRollPitch, S>(g, n, 200u + unsigned(c), S(0), 4, 0);
+    const Rate b = cold_seed<YawRollPitch, S>(g, n, 200u + unsigned(c), S(0), 4, 32);
+    in_turn.n += a.n;
+    in_turn.ok += a.ok;
+    ranked.n += b.n;
+    ranked.ok += b.ok;
+  }
+  const Rate g1_turn = cold_seed<unitree_g1::LegChain, S>(unitree_g1::leg_geometry<double>(unitree_g1::Side::left),
+                                                          targets(sizeof(S) == 4), 4, S(0), 4, 0);
+  const Rate g1_ranked = cold_seed<unitree_g1::LegChain, S>(unitree_g1::leg_geometry<double>(unitree_g1::Side::left),
+                                                            targets(sizeof(S) == 4), 4, S(0), 4, 32);
+  MESSAGE(std::string(sizeof(S) == 4 ? "4 restarts (float): " : "4 restarts (double): "), "20 random legs (", ranked.n,
+          " targets) ", 100.0 * in_turn.share(), " % in turn, ", 100.0 * ranked.share(), " % ranked (32 candidates); G1 (",
+          g1_ranked.n, " targets) ", 100.0 * g1_turn.share(), " % -> ", 100.0 * g1_ranked.share(), " %");
+  CHECK(ranked.share() >= in_turn.share());
+  CHECK(ranked.share() >= 0.998);
+  CHECK(g1_ranked.share() > g1_turn.share());
+}
+
+TEST_CASE("restart_candidates out of range: negative ranks none, more than 64 ranks 64; the answer is checked either way") {
+  const auto g = op3::leg_geometry<double>(op3::Side::left);
+  const Model<op3::LegChain, double> model(g);
+  Data<op3::LegChain, double> d;
+  std::mt19937 rng(5);
+  for (const int candidates : {-5, 0, 1, 200}) {
+    IkOptions<double> o;
+    o.restart_candidates = candidates;
+    o.restarts = 3;
+    for (int i = 0; i < 200; ++i) {
+      PoseTask<double> task;
+      task.X_target = forward_kinematics(model, d, legkit::testing::random_configuration(model, rng));
+      const auto r = solve_ik(model, d, Vec<double, 6>::Zero(), o, task);
+      REQUIRE(model.within_limits(r.q));
+      if (r.ok()) CHECK((forward_kinematics(model, d, r.q).p - task.X_target.p).norm() <= 1e-6);
+    }
+  }
 }

@@ -8,6 +8,8 @@
 #include "legkit/chain/ik_tasks.hpp"
 #include "legkit/core/small_linear.hpp"
 
+#include <array>
+#include <limits>
 #include <type_traits>
 
 namespace legkit {
@@ -46,6 +48,14 @@ template <class Scalar_> struct IkOptions {
   /// in a local minimum (e.g. against a joint limit); the best result wins.
   /// For a hard per-frame budget from a warm seed, 0.
   int restarts = 4;
+  /// Before the restarts, this many spread seeds (at most 64) are ranked by
+  /// their task error (one FK each) and the restarts start from the best of
+  /// them first; restarts beyond these take the further spread seeds in turn.
+  /// 0: the spread seeds in turn. Measured from q = 0 with 4 restarts
+  /// (test_ik_cold_seed): 20 random legs, 10^4 targets, 99.90 % -> 99.91 %;
+  /// the G1's leg 90.5 % -> 91.9 %. 32 (assumed): about one descent's work,
+  /// spent only when the first descent fails.
+  int restart_candidates = 32;
   /// Share of each joint's range by which the caller's seed is first moved
   /// inside the limits (0: taken as it is). For a cold seed (no previous
   /// solution, e.g. q = 0): a knee seeded straight sits on a singularity, and
@@ -322,11 +332,40 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
   const Vec<Scalar_, Chain_::dof> seed = detail::inside_margin(model, Vec<Scalar_, Chain_::dof>(q_seed), options);
   IkResult<Scalar_, Chain_::dof> best = detail::solve_ik_once(model, data, seed, options, tasks...);
   int iterations = best.iterations;
-  for (int k = 0; k < options.restarts && best.status != IkStatus::converged &&
-                  best.status != IkStatus::invalid_input && best.status != IkStatus::out_of_reach; ++k) {
-    Vec<Scalar_, Chain_::dof> spread = detail::spread_seed(model, k);
+  const auto stuck = [](const IkResult<Scalar_, Chain_::dof>& x) {
+    return x.status != IkStatus::converged && x.status != IkStatus::invalid_input && x.status != IkStatus::out_of_reach;
+  };
+  const auto spread_k = [&](int k) {
+    Vec<Scalar_, Chain_::dof> q = detail::spread_seed(model, k);
     for (int j = 0; j < Chain_::dof; ++j)
-      if ((options.locked >> j) & 1ull) spread(j) = seed(j);
+      if ((options.locked >> j) & 1ull) q(j) = seed(j);
+    return q;
+  };
+  // Rank the first candidates by their task error (insertion sort, fixed storage).
+  constexpr int max_candidates = 64;
+  std::array<int, max_candidates> order{};
+  int ranked = 0;
+  if (options.restarts > 0 && stuck(best)) {
+    std::array<Scalar_, max_candidates> cost{};
+    const int n = options.restart_candidates < max_candidates ? options.restart_candidates : max_candidates;
+    constexpr int R = (Tasks::rows + ... + 0);
+    Mat<Scalar_, R, 1> e;
+    Mat<Scalar_, R, Chain_::dof> J;
+    for (int k = 0; k < n; ++k) {
+      forward_kinematics(model, data, spread_k(k));
+      const Scalar_ c = detail::evaluate_stack(model, data, e, J, tasks...).cost;
+      const Scalar_ ck = detail::is_finite(c) ? c : std::numeric_limits<Scalar_>::infinity();
+      int i = ranked++;
+      for (; i > 0 && cost[static_cast<std::size_t>(i - 1)] > ck; --i) {
+        cost[static_cast<std::size_t>(i)] = cost[static_cast<std::size_t>(i - 1)];
+        order[static_cast<std::size_t>(i)] = order[static_cast<std::size_t>(i - 1)];
+      }
+      cost[static_cast<std::size_t>(i)] = ck;
+      order[static_cast<std::size_t>(i)] = k;
+    }
+  }
+  for (int k = 0; k < options.restarts && stuck(best); ++k) {
+    const Vec<Scalar_, Chain_::dof> spread = spread_k(k < ranked ? order[static_cast<std::size_t>(k)] : k);
     IkResult<Scalar_, Chain_::dof> r = detail::solve_ik_once(model, data, spread, options, tasks...);
     iterations += r.iterations;
     const auto score = [](const IkResult<Scalar_, Chain_::dof>& x) { return x.position_error + x.rotation_error; };
