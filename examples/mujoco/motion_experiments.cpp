@@ -19,6 +19,7 @@
 #include "legkit/robots/fumanoid_walk.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -378,6 +379,7 @@ bool plots(const std::string& dir, const WalkResult& kick, const WalkResult& pat
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto t_start = std::chrono::steady_clock::now();
   int kicks = 20, positionings = 50;
   bool only_dribble = false;
   std::string out = "docs/img";
@@ -543,7 +545,10 @@ int main(int argc, char** argv) {
     md << "\n" << (ok ? "Plots" : "CSV (no gnuplot for the plots)") << " in `" << out
        << "/`: motions_kick.png (seed 100), motions_path.png (nominal), motions_dribble.png (seed 900).\n";
   }
-  md << "\nRegenerate: " << cmd << " (about 3 minutes on one core).\n";
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  char took[96];
+  std::snprintf(took, sizeof took, " (took %.0f s wall clock on one core of this machine).\n", wall_s);
+  md << "\nRegenerate: " << cmd << took;
   std::printf("\n%s", md.str().c_str());
   if (!readme.empty()) {
     if (kicks >= 20 && positionings >= 50)
