@@ -38,7 +38,17 @@ template <> struct Tol<float> { static constexpr double ik = 1e-3, check = 2e-3;
 struct Rate {
   long n = 0, ok = 0;
   double share() const { return n ? double(ok) / double(n) : 0.0; }
+  void add(const Rate& r) {
+    n += r.n;
+    ok += r.ok;
+  }
 };
+
+// Random test legs of two hip orders (support/chains.hpp's random_leg fills them).
+using PitchRollYaw = Chain<Revolute<Axis::Y>, Revolute<Axis::X, -1>, Revolute<Axis::Z>, Revolute<Axis::Y, -1>,
+                           Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
+using YawRollPitch = Chain<Revolute<Axis::Z>, Revolute<Axis::X>, Revolute<Axis::Y>, Revolute<Axis::Y>,
+                           Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
 
 /// n targets (q uniform in the limits, double FK) solved from q = 0 with 0
 /// restarts and the given seed margin; every ok answer re-checked in double.
@@ -93,23 +103,18 @@ TEST_CASE_TEMPLATE("Cold seed: the OP3's leg, both sides", S, float, double) {
 }
 
 TEST_CASE_TEMPLATE("Cold seed: random six-revolute legs (hip pitch-roll-yaw and yaw-roll-pitch)", S, float, double) {
-  using PitchRollYaw = Chain<Revolute<Axis::Y>, Revolute<Axis::X, -1>, Revolute<Axis::Z>, Revolute<Axis::Y, -1>,
-                             Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
-  using YawRollPitch = Chain<Revolute<Axis::Z>, Revolute<Axis::X>, Revolute<Axis::Y>, Revolute<Axis::Y>,
-                             Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
   const int n = targets(sizeof(S) == 4) / 20;
   std::mt19937 rng(31);
   Rate raw, inside;
   for (int c = 0; c < 40; ++c) {
-    const auto add = [&](const Rate& a, Rate& b) { b.n += a.n; b.ok += a.ok; };
     if (c % 2 == 0) {
       const auto g = legkit::testing::random_leg<PitchRollYaw>(rng, c % 4 == 0);
-      add(cold_seed<PitchRollYaw, S>(g, n, 100u + unsigned(c), S(0)), raw);
-      add(cold_seed<PitchRollYaw, S>(g, n, 100u + unsigned(c), S(0.2)), inside);
+      raw.add(cold_seed<PitchRollYaw, S>(g, n, 100u + unsigned(c), S(0)));
+      inside.add(cold_seed<PitchRollYaw, S>(g, n, 100u + unsigned(c), S(0.2)));
     } else {
       const auto g = legkit::testing::random_leg<YawRollPitch>(rng, c % 4 == 1);
-      add(cold_seed<YawRollPitch, S>(g, n, 100u + unsigned(c), S(0)), raw);
-      add(cold_seed<YawRollPitch, S>(g, n, 100u + unsigned(c), S(0.2)), inside);
+      raw.add(cold_seed<YawRollPitch, S>(g, n, 100u + unsigned(c), S(0)));
+      inside.add(cold_seed<YawRollPitch, S>(g, n, 100u + unsigned(c), S(0.2)));
     }
   }
   MESSAGE(std::string(sizeof(S) == 4 ? "40 random legs (float, " : "40 random legs (double, "), raw.n, " targets, 0 restarts, seed q = 0): ",
@@ -156,19 +161,13 @@ TEST_CASE("seed_margin moves only the seed: locked joints, infinite limits and N
 
 TEST_CASE_TEMPLATE("Restarts from ranked spread seeds (restart_candidates) find more targets than the seeds in turn", S,
                    float, double) {
-  using YawRollPitch = Chain<Revolute<Axis::Z>, Revolute<Axis::X>, Revolute<Axis::Y>, Revolute<Axis::Y>,
-                             Revolute<Axis::Y>, Revolute<Axis::X>, Fixed>;
   const int n = targets(sizeof(S) == 4) / 20;
   std::mt19937 rng(41);
   Rate in_turn, ranked;
   for (int c = 0; c < 20; ++c) {
     const auto g = legkit::testing::random_leg<YawRollPitch>(rng, c % 2 == 0);
-    const Rate a = cold_seed<YawRollPitch, S>(g, n, 200u + unsigned(c), S(0), 4, 0);
-    const Rate b = cold_seed<YawRollPitch, S>(g, n, 200u + unsigned(c), S(0), 4, 32);
-    in_turn.n += a.n;
-    in_turn.ok += a.ok;
-    ranked.n += b.n;
-    ranked.ok += b.ok;
+    in_turn.add(cold_seed<YawRollPitch, S>(g, n, 200u + unsigned(c), S(0), 4, 0));
+    ranked.add(cold_seed<YawRollPitch, S>(g, n, 200u + unsigned(c), S(0), 4, 32));
   }
   const Rate g1_turn = cold_seed<unitree_g1::LegChain, S>(unitree_g1::leg_geometry<double>(unitree_g1::Side::left),
                                                           targets(sizeof(S) == 4), 4, S(0), 4, 0);
