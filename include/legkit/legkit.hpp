@@ -5,6 +5,7 @@
 // core
 #include "legkit/core/policy_status.hpp"
 #include "legkit/core/pose.hpp"
+#include "legkit/core/ranked.hpp"
 #include "legkit/core/rotation.hpp"
 #include "legkit/core/scalar.hpp"
 #include "legkit/core/small_linear.hpp"

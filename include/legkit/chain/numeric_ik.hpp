@@ -6,6 +6,7 @@
 #pragma once
 
 #include "legkit/chain/ik_tasks.hpp"
+#include "legkit/core/ranked.hpp"
 #include "legkit/core/small_linear.hpp"
 
 #include <array>
@@ -296,7 +297,7 @@ Vec<S, Chain_::dof> inside_margin(const Model<Chain_, S>& model, Vec<S, Chain_::
   const S share = f < S(0.5) ? f : S(0.5);
   for (int k = 0; k < Chain_::dof; ++k) {
     const S lo = model.q_lower(k), hi = model.q_upper(k);
-    if (((options.locked >> k) & 1ull) != 0 || !detail::is_finite(lo) || !detail::is_finite(hi) || !(lo <= hi)) continue;
+    if (((options.locked >> k) & 1ull) != 0 || !detail::is_finite(lo) || !detail::is_finite(hi)) continue;
     const S a = lo + share * (hi - lo), b = hi - share * (hi - lo);
     if (q(k) < a) q(k) = a;
     else if (q(k) > b) q(k) = b;
@@ -341,7 +342,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
       if ((options.locked >> j) & 1ull) q(j) = seed(j);
     return q;
   };
-  // Rank the first candidates by their task error (insertion sort, fixed storage).
+  // Rank the first candidates by their task error.
   constexpr int max_candidates = 64;
   std::array<int, max_candidates> order{};
   int ranked = 0;
@@ -354,14 +355,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik(const Model<Chain_, Scalar_>& model,
     for (int k = 0; k < n; ++k) {
       forward_kinematics(model, data, spread_k(k));
       const Scalar_ c = detail::evaluate_stack(model, data, e, J, tasks...).cost;
-      const Scalar_ ck = detail::is_finite(c) ? c : std::numeric_limits<Scalar_>::infinity();
-      int i = ranked++;
-      for (; i > 0 && cost[static_cast<std::size_t>(i - 1)] > ck; --i) {
-        cost[static_cast<std::size_t>(i)] = cost[static_cast<std::size_t>(i - 1)];
-        order[static_cast<std::size_t>(i)] = order[static_cast<std::size_t>(i - 1)];
-      }
-      cost[static_cast<std::size_t>(i)] = ck;
-      order[static_cast<std::size_t>(i)] = k;
+      detail::insert_ranked(order, cost, ranked, k, detail::is_finite(c) ? c : std::numeric_limits<Scalar_>::infinity());
     }
   }
   for (int k = 0; k < options.restarts && stuck(best); ++k) {

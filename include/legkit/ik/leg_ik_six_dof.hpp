@@ -5,6 +5,7 @@
 #pragma once
 
 #include "legkit/chain/numeric_ik.hpp"
+#include "legkit/core/ranked.hpp"
 #include "legkit/ik/leg_ik_family.hpp"
 #include "legkit/ik/newton_refine.hpp"
 #include "legkit/ik/paden_kahan.hpp"
@@ -175,15 +176,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     int m = 0;
     for (int c = 0; c < 8; ++c) {
       if (!have[static_cast<std::size_t>(c)]) continue;
-      const S d = (cand[static_cast<std::size_t>(c)] - reference_).squaredNorm();
-      int at = m++;
-      while (at > 0 && dist[static_cast<std::size_t>(at - 1)] > d) {
-        order[static_cast<std::size_t>(at)] = order[static_cast<std::size_t>(at - 1)];
-        dist[static_cast<std::size_t>(at)] = dist[static_cast<std::size_t>(at - 1)];
-        --at;
-      }
-      order[static_cast<std::size_t>(at)] = c;
-      dist[static_cast<std::size_t>(at)] = d;
+      detail::insert_ranked(order, dist, m, c, S((cand[static_cast<std::size_t>(c)] - reference_).squaredNorm()));
     }
     // Non-exact chains near the reach boundary (a straight knee) or a limit:
     // the ideal chain's reach differs from the real one's, so the last resort
