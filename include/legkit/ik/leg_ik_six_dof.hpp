@@ -108,7 +108,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
           return false;
         }
         if (!check(X_BaseSole, q, res)) {
-          const RefineResult<S> fit = newton_refine(model_, data_, X_BaseSole, q, 2, tolerance, tolerance);
+          const RefineResult<S> fit = refine(X_BaseSole, q, 2);
           res.newton_steps += fit.steps;
           bool still = fit.converged;
           for (int k = 0; k < 6 && still; ++k)
@@ -152,7 +152,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       have[static_cast<std::size_t>(slot)] = true;
       Configuration q = qc;
       if (!correct_target(X_BaseSole, slot, q, res.newton_steps)) return false;
-      const RefineResult<S> fit = newton_refine(model_, data_, X_BaseSole, q, max_newton_steps, tolerance, tolerance);
+      const RefineResult<S> fit = refine(X_BaseSole, q, max_newton_steps);
       res.newton_steps += fit.steps;
       if (!fit.converged) return false;
       bool inside = true;
@@ -186,6 +186,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       PoseTask<S> task;
       task.X_target = X_BaseSole;
       const IkResult<S, 6> lm = solve_ik(model_, data_, seed, o, task);
+      fk_current_ = false;  // solve_ik's last FK need not be of lm.q
       res.newton_steps += lm.iterations;
       if (!(lm.ok() && model_.within_limits(lm.q) && check(X_BaseSole, lm.q, res))) return false;
       res.q = lm.q;
@@ -269,7 +270,7 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     LegIkStatus reach = LegIkStatus::ok;
     const S near = S(1e-3) * scale_;
     for (int it = 0; it < max_target_corrections; ++it) {
-      const Pose<S>& Xr = forward_kinematics(model_, data_, q);
+      const Pose<S>& Xr = fk(q);
       const Mat3<S> E = X.R * Xr.R.transpose();
       const Vec3<S> ep = X.p - Xr.p;
       const Vec3<S> er(E(2, 1) - E(1, 2), E(0, 2) - E(2, 0), E(1, 0) - E(0, 1));
@@ -294,7 +295,31 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   }
 
   bool check(const Pose<S>& X_target, const Configuration& q, Result& res) noexcept {
-    return detail::meets_target(X_target, forward_kinematics(model_, data_, q), tolerance, res);
+    return detail::meets_target(X_target, fk(q), tolerance, res);
+  }
+
+  /// The chain's FK of q in data_, computed only if data_ does not hold it
+  /// already: the target corrections, the Newton steps and the final check
+  /// often ask for the same q in turn.
+  const Pose<S>& fk(const Configuration& q) noexcept {
+    if (!(fk_current_ && q == q_fk_)) {
+      forward_kinematics(model_, data_, q);
+      q_fk_ = q;
+      fk_current_ = true;
+    }
+    return data_.X_BaseTip();
+  }
+
+  /// Newton steps on the exact chain from q (newton_refine), data_ reused if current.
+  RefineResult<S> refine(const Pose<S>& X_target, Configuration& q, int max_steps) noexcept {
+    NewtonOptions<S> o;
+    o.max_steps = max_steps;
+    o.tolerance_position = o.tolerance_rotation = tolerance;
+    o.data_current = fk_current_ && q == q_fk_;
+    const RefineResult<S> fit = newton_refine(model_, data_, X_target, q, o);
+    q_fk_ = q;  // newton_refine leaves the FK of the q it returns in data_
+    fk_current_ = true;
+    return fit;
   }
 
   Result& nearest_or_safe(Result& res, LegIkMode mode, const Configuration& nearest) const noexcept {
@@ -431,6 +456,8 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   Scalar_ scale_{1};
   IkOptions<Scalar_> lm_options_{};
   Configuration safe_ = Configuration::Zero(), reference_ = Configuration::Zero();
+  Configuration q_fk_ = Configuration::Zero();  ///< the q whose FK data_ holds, if fk_current_
+  bool fk_current_ = false;
 };
 
 }  // namespace legkit

@@ -233,7 +233,10 @@ template <class Scalar_> class LegIk {
     if (seed.ok() && !check_on_chain) return r;
     if (seed.ok()) {
       const S tol = std::max(S(1e-12), S(50) * std::numeric_limits<S>::epsilon());  // float: ~1 ulp of FK
-      const RefineResult<S> fit = newton_refine(model_, data_, X_TorsoSole, r.q, max_newton_steps, tol, tol);
+      NewtonOptions<S> newton;
+      newton.max_steps = max_newton_steps;
+      newton.tolerance_position = newton.tolerance_rotation = tol;
+      const RefineResult<S> fit = newton_refine(model_, data_, X_TorsoSole, r.q, newton);
       r.status = fit.converged ? LegIkStatus::ok : LegIkStatus::too_far;  // only at the reach boundary
       for (int k = 0; k < LEG_DOF && r.ok(); ++k)
         if (!legkit::detail::snap_into(r.q(k), model_.q_lower(k), model_.q_upper(k), legkit::detail::limit_slack<S>())) {
