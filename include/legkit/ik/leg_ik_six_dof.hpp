@@ -410,7 +410,9 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
       const Vec3<S> p4H = R4.transpose() * (hip_ - p_[3]) + p_[3];  // e4⁻¹·H
       // Ankle (subproblem 2): Rot5·Rot6·(g⁻¹H − A) = e4⁻¹H − A.
       std::array<detail::Turn<S>, 2> t5{}, t6{};
-      if (!detail::pk_two_rotations(w_[4], w_[5], Vec3<S>(gH - ankle_), Vec3<S>(p4H - ankle_), ankle_slack, t5, t6))
+      // One slot asked for: only its ankle and hip branches (half the atan2s).
+      if (!detail::pk_two_rotations(w_[4], w_[5], Vec3<S>(gH - ankle_), Vec3<S>(p4H - ankle_), ankle_slack, t5, t6,
+                                    only >= 0 ? (only / 2) % 2 : -1))
         continue;
       const int first_ankle =
           greedy && dk(t5[1].angle, 4) + dk(t6[1].angle, 5) < dk(t5[0].angle, 4) + dk(t6[0].angle, 5)
@@ -425,7 +427,9 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
         // Hip: Rot1·Rot2·Rot3 = gR·Rot6ᵀ·Rot5ᵀ·Rot4ᵀ.
         const Mat3<S> RM = gR * R6.transpose() * R5.transpose() * R4.transpose();
         std::array<detail::Turn<S>, 2> t1{}, t2{};
-        if (!detail::pk_two_rotations(w_[0], w_[1], w_[2], Vec3<S>(RM * w_[2]), S(1e-6), t1, t2)) continue;
+        if (!detail::pk_two_rotations(w_[0], w_[1], w_[2], Vec3<S>(RM * w_[2]), S(1e-6), t1, t2,
+                                      only >= 0 ? only % 2 : -1))
+          continue;
         const int first_hip =
             greedy && dk(t1[1].angle, 0) + dk(t2[1].angle, 1) < dk(t1[0].angle, 0) + dk(t2[0].angle, 1)
                 ? 1 : 0;

@@ -42,12 +42,13 @@ template <class S> Turn<S> pk_rotate_onto(const Vec3<S>& w, const Vec3<S>& u, co
 }
 
 /// Paden-Kahan 2: turns (t1, t2) with Rot(w1, t1)·Rot(w2, t2)·u = v, axes
-/// through the origin and not parallel; both branches (sign ±). Returns false
-/// if |u| ≠ |v| so far that no solution exists; a small miss (rounding, or an
-/// idealised chain) is closed by the nearest intermediate vector.
+/// through the origin and not parallel; both branches (sign ±), or only
+/// branch `only` (0 or 1; the other's entries are left as they are). Returns
+/// false if |u| ≠ |v| so far that no solution exists; a small miss (rounding,
+/// or an idealised chain) is closed by the nearest intermediate vector.
 template <class S>
 bool pk_two_rotations(const Vec3<S>& w1, const Vec3<S>& w2, const Vec3<S>& u, const Vec3<S>& v, S slack,
-                      std::array<Turn<S>, 2>& t1, std::array<Turn<S>, 2>& t2) noexcept {
+                      std::array<Turn<S>, 2>& t1, std::array<Turn<S>, 2>& t2, int only = -1) noexcept {
   using std::sqrt;
   const S a = w1.dot(w2), den = a * a - S(1);
   const Vec3<S> n = w1.cross(w2);
@@ -62,6 +63,7 @@ bool pk_two_rotations(const Vec3<S>& w1, const Vec3<S>& w2, const Vec3<S>& u, co
   }
   const S g = sqrt(g2);
   for (int b = 0; b < 2; ++b) {
+    if (only >= 0 && b != only) continue;
     const Vec3<S> c = alpha * w1 + beta * w2 + (b == 0 ? g : -g) * n;
     t2[static_cast<std::size_t>(b)] = pk_rotate_onto(w2, u, c);
     t1[static_cast<std::size_t>(b)] = pk_rotate_onto(w1, c, v);
