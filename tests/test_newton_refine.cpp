@@ -33,6 +33,13 @@ template <class C, class S> Vec<S, 6> random_q(const Model<C, S>& m, std::mt1993
   return q;
 }
 
+/// data holds exactly the FK of q (newton_refine's postcondition).
+template <class C, class S> bool holds_fk_of(const Model<C, S>& m, const Data<C, S>& data, const Vec<S, 6>& q) {
+  Data<C, S> fresh;
+  const Pose<S>& X = forward_kinematics(m, fresh, q);
+  return data.X_BaseTip().p == X.p && data.X_BaseTip().R == X.R;
+}
+
 template <class C, class S> void check_refine(const Model<C, S>& m, std::mt19937& rng, int n) {
   Data<C, S> data, fresh;
   std::uniform_real_distribution<S> u(S(-1), S(1));
@@ -52,10 +59,8 @@ template <class C, class S> void check_refine(const Model<C, S>& m, std::mt19937
     const Vec<S, 6> q0 = q;
     const RefineResult<S> r = newton_refine(m, data, X, q, o);
     REQUIRE(detail::all_finite(q));
-    // Postcondition: data holds the FK of the returned q.
+    CHECK(holds_fk_of(m, data, q));  // the postcondition
     const Pose<S>& Xq = forward_kinematics(m, fresh, q);
-    CHECK((data.X_BaseTip().p - Xq.p).norm() == S(0));
-    CHECK((data.X_BaseTip().R - Xq.R).norm() == S(0));
     if (!well) continue;
     CHECK(r.converged);
     converged += r.converged;
@@ -99,6 +104,7 @@ TEST_CASE_TEMPLATE("newton_refine: a far seed or a step beyond max_step is not c
     o.max_steps = 8;
     const RefineResult<S> r = newton_refine(m, data, X, q, o);
     CHECK(detail::all_finite(q));
+    CHECK(holds_fk_of(m, data, q));  // also where it stopped early: LegIk's FK cache relies on it
     if (r.converged) {  // only if the path stayed in small steps: then it is a real solution
       CHECK((forward_kinematics(m, data, q).p - X.p).norm() <= tol<S>());
     }
@@ -112,6 +118,7 @@ TEST_CASE_TEMPLATE("newton_refine: a far seed or a step beyond max_step is not c
   const RefineResult<S> r = newton_refine(m, data, far, q, o);
   CHECK_FALSE(r.converged);
   CHECK(detail::all_finite(q));
+  CHECK(holds_fk_of(m, data, q));
   CHECK(r.position_error > S(0.5));
   // max_steps = 0: the error of the seed, no step.
   Vec<S, 6> q0 = Vec<S, 6>::Zero();
@@ -119,4 +126,5 @@ TEST_CASE_TEMPLATE("newton_refine: a far seed or a step beyond max_step is not c
   const RefineResult<S> r0 = newton_refine(m, data, far, q0, o);
   CHECK(r0.steps == 0);
   CHECK(q0 == Vec<S, 6>::Zero());
+  CHECK(holds_fk_of(m, data, q0));
 }
