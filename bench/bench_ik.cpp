@@ -279,6 +279,39 @@ template <class P> void BM_Numeric(benchmark::State& state, P (*make)()) {
   state.counters["success"] = double(ok) / double(std::min<std::size_t>(i, kTargets));
 }
 
+/// What the restarts cost where they run: solve_ik from q = 0 with the
+/// default options but `restarts` = the argument, on targets no configuration
+/// inside the limits reaches (the problem's configurations with the knee
+/// 0.6 rad beyond its range: FK of a model with the knee's limits widened).
+/// Counters: iterations per call, share reported as failures.
+template <class P> void BM_NumericHeld(benchmark::State& state, P (*make)()) {
+  const P p = make();
+  using Q = std::remove_cvref_t<decltype(p.qs[0])>;
+  auto wide = p.model;
+  constexpr int knee = 3;
+  wide.q_lower(knee) -= 10.0;
+  wide.q_upper(knee) += 10.0;
+  Data<typename decltype(p.model)::Chain, double> data;
+  std::vector<Pose<double>> targets;
+  for (Q q : p.qs) {
+    q(knee) = std::abs(p.model.q_lower(knee)) > std::abs(p.model.q_upper(knee)) ? p.model.q_lower(knee) - 0.6
+                                                                                   : p.model.q_upper(knee) + 0.6;
+    targets.push_back(forward_kinematics(wide, data, q));
+  }
+  IkOptions<double> o;
+  o.restarts = static_cast<int>(state.range(0));
+  std::size_t i = 0, failed = 0;
+  long iterations = 0;
+  for (auto _ : state) {
+    const auto r = solve_ik(p.model, data, Q::Zero().eval(), o, PoseTask<double>{targets[i++ % kTargets], 1.0, 0.1});
+    failed += !r.ok();
+    iterations += r.iterations;
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["reported_failure"] = double(failed) / double(i);
+  state.counters["iterations"] = double(iterations) / double(i);
+}
+
 /// KDL on the minimal chain of the same model (a parallelogram as two KDL
 /// joints that KDL solves independently), same targets and seeds, success
 /// checked as for legkit. Solver 0: LMA, 1: NR_JL.
@@ -361,3 +394,8 @@ BENCHMARK_CAPTURE(BM_LegIk, random, random_problem, random_pitch_roll_yaw_geomet
 BENCHMARK_CAPTURE(BM_Numeric, random, random_problem)->Name("LegIk/random_pitch_roll_yaw_4cm/numeric");
 BENCHMARK_CAPTURE(BM_Kdl, random, random_problem, 0)->Name("LegIk/random_pitch_roll_yaw_4cm/KDL_LMA");
 BENCHMARK(BM_LegIkFumanoid)->Name("LegIk/fumanoid/generated");
+
+// The restarts' cost on targets the limits hold (not in bench-report's tables;
+// the README quotes them with this filter: --benchmark_filter=IkHeld/).
+BENCHMARK_CAPTURE(BM_NumericHeld, op3, op3_uniform_problem)->Name("IkHeld/op3")->Arg(0)->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_NumericHeld, g1, g1_problem)->Name("IkHeld/g1")->Arg(0)->Arg(4)->Arg(16)->Unit(benchmark::kMicrosecond);

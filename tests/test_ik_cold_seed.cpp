@@ -94,6 +94,12 @@ void compare(const char* name, const ChainGeometry<C, double>& g, int n, unsigne
   CHECK(inside.share() >= required);
 }
 
+/// cold_seed with IkOptions' defaults for the restarts, the ranking and the margin.
+template <class C, class S> Rate with_defaults(const ChainGeometry<C, double>& g, unsigned seed, int n) {
+  const IkOptions<S> d;
+  return cold_seed<C, S>(g, n, seed, d.seed_margin, d.restarts, d.restart_candidates);
+}
+
 }  // namespace
 
 TEST_CASE_TEMPLATE("Cold seed: the OP3's leg, both sides", S, float, double) {
@@ -198,4 +204,30 @@ TEST_CASE("restart_candidates out of range: negative ranks none, more than 64 ra
       if (r.ok()) CHECK((forward_kinematics(model, d, r.q).p - task.X_target.p).norm() <= 1e-6);
     }
   }
+}
+
+TEST_CASE_TEMPLATE("Cold seed with the default options (16 restarts from ranked seeds): the OP3, random legs, the G1", S,
+                   float, double) {
+  const IkOptions<S> defaults;
+  const int n = targets(sizeof(S) == 4);
+  Rate op3_legs;
+  op3_legs.add(with_defaults<op3::LegChain, S>(op3::leg_geometry<double>(op3::Side::left), 1, n));
+  op3_legs.add(with_defaults<op3::LegChain, S>(op3::leg_geometry<double>(op3::Side::right), 2, n));
+  std::mt19937 rng(31);
+  Rate random_legs;
+  for (int c = 0; c < 40; ++c) {
+    if (c % 2 == 0)
+      random_legs.add(with_defaults<PitchRollYaw, S>(legkit::testing::random_leg<PitchRollYaw>(rng, c % 4 == 0),
+                                                     100u + unsigned(c), n / 20));
+    else
+      random_legs.add(with_defaults<YawRollPitch, S>(legkit::testing::random_leg<YawRollPitch>(rng, c % 4 == 1),
+                                                     100u + unsigned(c), n / 20));
+  }
+  const Rate g1 = with_defaults<unitree_g1::LegChain, S>(unitree_g1::leg_geometry<double>(unitree_g1::Side::left), 3, n);
+  MESSAGE(std::string(sizeof(S) == 4 ? "default options (float, " : "default options (double, "), defaults.restarts,
+          " restarts, seed q = 0): OP3 both legs ", 100.0 * op3_legs.share(), " % of ", op3_legs.n, ", 40 random legs ",
+          100.0 * random_legs.share(), " % of ", random_legs.n, ", G1 ", 100.0 * g1.share(), " % of ", g1.n);
+  CHECK(op3_legs.share() >= 0.999);
+  CHECK(random_legs.share() >= 0.999);
+  CHECK(g1.share() >= 0.99);
 }

@@ -47,8 +47,12 @@ template <class Scalar_> struct IkOptions {
   Scalar_ max_step = Scalar_(0.5);             ///< rad (or m) per joint per iteration
   /// Further attempts from deterministic spread seeds when the first one ends
   /// in a local minimum (e.g. against a joint limit); the best result wins.
-  /// For a hard per-frame budget from a warm seed, 0.
-  int restarts = 4;
+  /// Measured from q = 0 (test_ik_cold_seed): with 16 the OP3's legs 100 %,
+  /// 40 random legs 99.975 %, the G1's 99.57 % (91.9 % with 4). They
+  /// cost only where the first descent fails, but there fully: a target held
+  /// by the limits takes 70 -> 224 µs (OP3 leg) and 89 -> 271 µs (G1) on a
+  /// PC (bench IkHeld/). For a hard per-frame budget from a warm seed, 0.
+  int restarts = 16;
   /// Before the restarts, this many spread seeds (at most 64) are ranked by
   /// their task error (one FK each) and the restarts start from the best of
   /// them first; restarts beyond these take the further spread seeds in turn.
