@@ -5,6 +5,7 @@
 // the returned q (LegIk reuses it); data_current gives the same answer without
 // the first FK; a seed far from any solution or a too large step is reported
 // as not converged with q finite.
+#include "legkit/ik/leg_ik_family.hpp"
 #include "legkit/ik/newton_refine.hpp"
 #include "legkit/robots/op3.hpp"
 
@@ -127,4 +128,23 @@ TEST_CASE_TEMPLATE("newton_refine: a far seed or a step beyond max_step is not c
   CHECK(r0.steps == 0);
   CHECK(q0 == Vec<S, 6>::Zero());
   CHECK(holds_fk_of(m, data, q0));
+}
+
+TEST_CASE_TEMPLATE("newton_refine with the default options converges to the FK's rounding level", S, float, double) {
+  const Model<op3::LegChain, S> m(op3::leg_geometry<S>(Side::left));
+  Data<op3::LegChain, S> data;
+  std::mt19937 rng(44);
+  const NewtonOptions<S> o;
+  CHECK(o.tolerance_position == detail::leg_ik_tolerance<S>());
+  int converged = 0;
+  for (int t = 0; t < 100; ++t) {
+    const Vec<S, 6> q_true = random_q(m, rng);
+    const Pose<S> X = forward_kinematics(m, data, q_true);
+    Vec<S, 6> q = q_true;
+    q(3) += S(1e-3);
+    const RefineResult<S> r = newton_refine(m, data, X, q, o);
+    converged += r.converged;
+    if (r.converged) CHECK(r.position_error <= o.tolerance_position);
+  }
+  CHECK(converged >= 95);
 }

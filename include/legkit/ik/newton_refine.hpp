@@ -6,6 +6,8 @@
 #include "legkit/chain/jacobian.hpp"
 #include "legkit/core/small_linear.hpp"
 
+#include <limits>
+
 namespace legkit {
 
 template <class Scalar_> struct RefineResult {
@@ -16,9 +18,15 @@ template <class Scalar_> struct RefineResult {
 };
 
 template <class Scalar_> struct NewtonOptions {
+  /// The FK's rounding level, max(50 ε, 1e-12), as the leg IK's tolerance
+  /// (detail::leg_ik_tolerance): what Newton steps can reach.
+  static Scalar_ rounding_level() noexcept {
+    const Scalar_ t = Scalar_(50) * std::numeric_limits<Scalar_>::epsilon();
+    return t > Scalar_(1e-12) ? t : Scalar_(1e-12);
+  }
   int max_steps = 8;
-  Scalar_ tolerance_position{};  ///< m
-  Scalar_ tolerance_rotation{};  ///< rad
+  Scalar_ tolerance_position = rounding_level();  ///< m
+  Scalar_ tolerance_rotation = rounding_level();  ///< rad
   /// rad: a larger joint step ends the refinement (not converged); assumed:
   /// the closed-form seed lies far nearer than that.
   Scalar_ max_step = Scalar_(0.2);
