@@ -29,7 +29,7 @@ template <class S> Mat3<S> rot(const Vec3<S>& w, S angle) { return Eigen::AngleA
 
 template <class S> S angle_gap(S a, S b) {
   using std::abs; using std::remainder;
-  return abs(remainder(a - b, S(2) * S(3.14159265358979323846)));
+  return abs(remainder(a - b, S(2) * pi_v<S>));
 }
 
 }  // namespace

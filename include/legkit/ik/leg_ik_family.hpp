@@ -69,13 +69,6 @@ template <class S> S rotation_slack() noexcept {
   return sqrt(std::numeric_limits<S>::epsilon());
 }
 
-/// The verification tolerance of a leg IK answer on the exact chain, m and rad:
-/// 1e-12 in double, 50 ulp (6e-6) in float (FK rounding of a 0.3 m leg).
-template <class S> S leg_ik_tolerance() noexcept {
-  const S t = S(50) * std::numeric_limits<S>::epsilon();
-  return t > S(1e-12) ? t : S(1e-12);
-}
-
 }  // namespace detail
 
 /// How far the real chain departs from its family's assumptions, measured at

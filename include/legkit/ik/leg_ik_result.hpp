@@ -5,6 +5,8 @@
 
 #include "legkit/core/scalar.hpp"
 
+#include <limits>
+
 namespace legkit {
 
 enum class LegIkStatus {
@@ -46,6 +48,13 @@ template <class Scalar_, int Dof> struct LegIkResult {
 };
 
 namespace detail {
+
+/// The verification tolerance of a leg IK answer on the exact chain, m and rad:
+/// 1e-12 in double, 50 ulp (6e-6) in float (FK rounding of a 0.3 m leg).
+template <class S> S leg_ik_tolerance() noexcept {
+  const S t = S(50) * std::numeric_limits<S>::epsilon();
+  return t > S(1e-12) ? t : S(1e-12);
+}
 
 /// x wrapped by whole turns to the value nearest to `centre`.
 template <class S> S wrap_near(const S& x, const S& centre) noexcept {

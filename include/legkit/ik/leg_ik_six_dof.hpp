@@ -302,12 +302,15 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   /// already: the target corrections, the Newton steps and the final check
   /// often ask for the same q in turn.
   const Pose<S>& fk(const Configuration& q) noexcept {
-    if (!(fk_current_ && q == q_fk_)) {
-      forward_kinematics(model_, data_, q);
-      q_fk_ = q;
-      fk_current_ = true;
-    }
+    if (!holds_fk(q)) forward_kinematics(model_, data_, q);
+    held(q);
     return data_.X_BaseTip();
+  }
+  /// Whether data_ holds the FK of q; held(q): it now does.
+  bool holds_fk(const Configuration& q) const noexcept { return fk_current_ && q == q_fk_; }
+  void held(const Configuration& q) noexcept {
+    q_fk_ = q;
+    fk_current_ = true;
   }
 
   /// Newton steps on the exact chain from q (newton_refine), data_ reused if current.
@@ -315,10 +318,9 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     NewtonOptions<S> o;
     o.max_steps = max_steps;
     o.tolerance_position = o.tolerance_rotation = tolerance;
-    o.data_current = fk_current_ && q == q_fk_;
+    o.data_current = holds_fk(q);
     const RefineResult<S> fit = newton_refine(model_, data_, X_target, q, o);
-    q_fk_ = q;  // newton_refine leaves the FK of the q it returns in data_
-    fk_current_ = true;
+    held(q);  // newton_refine leaves the FK of the q it returns in data_
     return fit;
   }
 

@@ -5,8 +5,7 @@
 
 #include "legkit/chain/jacobian.hpp"
 #include "legkit/core/small_linear.hpp"
-
-#include <limits>
+#include "legkit/ik/leg_ik_result.hpp"
 
 namespace legkit {
 
@@ -18,15 +17,10 @@ template <class Scalar_> struct RefineResult {
 };
 
 template <class Scalar_> struct NewtonOptions {
-  /// The FK's rounding level, max(50 ε, 1e-12), as the leg IK's tolerance
-  /// (detail::leg_ik_tolerance): what Newton steps can reach.
-  static Scalar_ rounding_level() noexcept {
-    const Scalar_ t = Scalar_(50) * std::numeric_limits<Scalar_>::epsilon();
-    return t > Scalar_(1e-12) ? t : Scalar_(1e-12);
-  }
   int max_steps = 8;
-  Scalar_ tolerance_position = rounding_level();  ///< m
-  Scalar_ tolerance_rotation = rounding_level();  ///< rad
+  /// m and rad; default the leg IK's tolerance, the FK's rounding level: what Newton steps can reach.
+  Scalar_ tolerance_position = detail::leg_ik_tolerance<Scalar_>();
+  Scalar_ tolerance_rotation = detail::leg_ik_tolerance<Scalar_>();
   /// rad: a larger joint step ends the refinement (not converged); assumed:
   /// the closed-form seed lies far nearer than that.
   Scalar_ max_step = Scalar_(0.2);

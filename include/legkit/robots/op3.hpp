@@ -232,10 +232,8 @@ template <class Scalar_> class LegIk {
     r.clamped = false;
     if (seed.ok() && !check_on_chain) return r;
     if (seed.ok()) {
-      const S tol = std::max(S(1e-12), S(50) * std::numeric_limits<S>::epsilon());  // float: ~1 ulp of FK
-      NewtonOptions<S> newton;
+      NewtonOptions<S> newton;  // tolerances: the FK's rounding level (float: ~1 ulp of FK)
       newton.max_steps = max_newton_steps;
-      newton.tolerance_position = newton.tolerance_rotation = tol;
       const RefineResult<S> fit = newton_refine(model_, data_, X_TorsoSole, r.q, newton);
       r.status = fit.converged ? LegIkStatus::ok : LegIkStatus::too_far;  // only at the reach boundary
       for (int k = 0; k < LEG_DOF && r.ok(); ++k)
