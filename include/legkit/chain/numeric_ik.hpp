@@ -50,7 +50,7 @@ template <class Scalar_> struct IkOptions {
   /// Measured from q = 0 (test_ik_cold_seed): with 16 the OP3's legs 100 %,
   /// 40 random legs 99.975 %, the G1's 99.57 % (91.9 % with 4). They
   /// cost only where the first descent fails, but there fully: a target held
-  /// by the limits takes 70 -> 224 µs (OP3 leg) and 89 -> 271 µs (G1) on a
+  /// by the limits takes 71 -> 225 µs (OP3 leg) and 90 -> 272 µs (G1) on a
   /// PC (bench IkHeld/). For a hard per-frame budget from a warm seed, 0.
   int restarts = 16;
   /// Before the restarts, this many spread seeds (at most 64) are ranked by
