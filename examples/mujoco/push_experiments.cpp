@@ -84,6 +84,9 @@ void apply_overrides(sim::StabilizerSetup& s) {
     else if (k == "sag_threshold") s.sagittal_params.threshold_rad = v;
     else if (k == "v") s.v_feet = v != 0.0;
     else if (k == "spread") s.v_params.spread_rad = v;
+    else if (k == "tilt_ki") s.tilt_params.ki_m_per_s = v;
+    else if (k == "tilt_max") s.tilt_params.max_shift_m = v;
+    else if (k == "tilt_err") s.tilt_params.max_error_s = v;
     else std::fprintf(stderr, "push_experiments: unknown --set %s\n", k.c_str());
   }
 }
@@ -143,6 +146,7 @@ void tilt_and_arms(Report& rep, int runs, double offset_deg) {
     sim::StabilizerSetup st;
     st.tilt = tilt;
     st.arms = arms;
+    apply_overrides(st);
     s.stabilizer = st;
     return sim::run_walk(s);
   };
@@ -153,19 +157,26 @@ void tilt_and_arms(Report& rep, int runs, double offset_deg) {
                 "servo zeros ±1 tick, friction ±10 %%):", offset_deg, runs);
   rep.line(b);
   rep.line();
-  rep.line("| tilt reduction | reached 6 m | mean abs. impact error | late impacts per step | mean abs. lateral drift |");
-  rep.line("|---|---|---|---|---|");
-  for (const bool tilt : {false, true}) {
+  rep.line("| hip roll offset | tilt reduction | reached 6 m | mean abs. impact error | mean impact error, left / right foot | late impacts per step | mean abs. lateral drift |");
+  rep.line("|---|---|---|---|---|---|---|");
+  // The first row, without the offset, is the walk's own timing: what the
+  // tilt reduction can at best bring the offset robot back to.
+  for (const auto& [offset, tilt] : {std::pair{false, false}, std::pair{true, false}, std::pair{true, true}}) {
     int fin = 0;
-    double err = 0, late = 0, drift = 0;
+    double err = 0, late = 0, drift = 0, left = 0, right = 0;
     for (int r = 0; r < runs; ++r) {
-      const sim::WalkResult w = walk(tilt, false, true, r);
+      const sim::WalkResult w = walk(tilt, false, offset, r);
       fin += w.finished ? 1 : 0;
       err += w.impact_error_mean_abs_s / runs;
+      left += w.impact_error_mean_s[0] / runs;
+      right += w.impact_error_mean_s[1] / runs;
       late += (w.steps ? double(w.timing[static_cast<std::size_t>(legkit::gait::ImpactTiming::late)]) / w.steps : 0.0) / runs;
       drift += std::abs(w.lateral_drift_m) / runs;
     }
-    std::snprintf(b, sizeof b, "| %s | %d/%d | %.1f ms | %.2f | %.2f m |", tilt ? "on" : "off", fin, runs, 1e3 * err, late, drift);
+    char off[32] = "none";
+    if (offset) std::snprintf(off, sizeof off, "%.1f°", offset_deg);
+    std::snprintf(b, sizeof b, "| %s | %s | %d/%d | %.1f ms | %+.1f / %+.1f ms | %.2f | %.2f m |", off,
+                  tilt ? "on" : "off", fin, runs, 1e3 * err, 1e3 * left, 1e3 * right, late, drift);
     rep.line(b);
   }
   rep.line();
@@ -393,7 +404,10 @@ int main(int argc, char** argv) {
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     rep.line();
     rep.line(b);
-    if (!readme.empty()) replace_block(readme, rep.md.str(), "push_experiments_tilt_arms");
+    if (!readme.empty()) {
+      if (g_overrides.empty()) replace_block(readme, rep.md.str(), "push_experiments_tilt_arms");
+      else std::fprintf(stderr, "push_experiments: --tilt-arms --readme needs the defaults (no --set); not rewritten\n");
+    }
     return 0;
   }
   std::vector<double> energies = quick ? std::vector<double>{2.5, 3.5} : std::vector<double>{1.0, 1.5, 2.5, 3.5, 4.5, 5.5};

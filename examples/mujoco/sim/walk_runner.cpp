@@ -125,6 +125,8 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   double next_behaviour = setup.settle_s;
   double errors = 0.0;
   int n_errors = 0;
+  std::array<double, 2> side_errors{};
+  std::array<int, 2> side_n{};
   double cruise_t0 = -1.0, cruise_d0 = 0.0;
   WalkControl control;
   std::optional<Recorder> recorder;  // reads the simulation, never writes to it
@@ -244,6 +246,9 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
         const double a = std::abs(static_cast<double>(ev.impact_error_s));
         errors += a;
         ++n_errors;
+        const std::size_t k = ev.side == Side::left ? 0 : 1;
+        side_errors[k] += static_cast<double>(ev.impact_error_s);
+        ++side_n[k];
         res.impact_error_max_abs_s = std::max(res.impact_error_max_abs_s, a);
       }
     }
@@ -349,6 +354,7 @@ WalkResult drive(Simulation& sim, Walker& walker, const Adaptor& robot, const Wa
   if (res.walk_start_s >= 0.0 && t_end > res.walk_start_s) res.mean_speed_m_s = res.distance_m / (t_end - res.walk_start_s);
   if (cruise_t0 >= 0.0 && t_end > cruise_t0 + 0.5) res.cruise_speed_m_s = (res.distance_m - cruise_d0) / (t_end - cruise_t0);
   res.impact_error_mean_abs_s = n_errors > 0 ? errors / n_errors : 0.0;
+  for (std::size_t k = 0; k < 2; ++k) res.impact_error_mean_s[k] = side_n[k] > 0 ? side_errors[k] / side_n[k] : 0.0;
   res.odometry = walker.odometry();
   if (ball_body >= 0) res.ball_end = ball_pos();
   if (recorder) res.render = recorder->finish();

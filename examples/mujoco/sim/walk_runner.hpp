@@ -177,6 +177,9 @@ struct WalkResult {
   std::array<int, 5> timing{};   ///< completed steps by gait::ImpactTiming
   double impact_error_mean_abs_s = 0.0;  ///< over on-time, early and late impacts
   double impact_error_max_abs_s = 0.0;
+  /// Signed mean (late > 0) over the same impacts, by the landing foot (Side):
+  /// a crooked robot lands one foot late (thesis §6.5.4).
+  std::array<double, 2> impact_error_mean_s{};
   int ik_clamped_frames = 0, rejected_targets = 0, degraded_frames = 0;
   double real_time_factor = 0.0;
   bool walker_fallen = false;    ///< the walker's fall detector fired

@@ -15,8 +15,11 @@ template <class Scalar_> struct TiltReductionParams {
   /// Torso shift per second of impact lateness per step, m/s (assumed: 10 ms
   /// late moves the torso 0.5 mm per step; tune on the robot).
   Scalar_ ki_m_per_s = Scalar_(0.05);
-  /// Largest shift, m (assumed: 1 cm, a fifth of the FUmanoid's half stance width).
-  Scalar_ max_shift_m = Scalar_(0.01);
+  /// Largest shift, m. Measured in the MuJoCo FUmanoid with its left hip roll
+  /// zero 1.5° off (push_experiments --tilt-arms, 8 runs): 1 cm left the
+  /// feet's impact errors as without tilt reduction (−2.3 / +12.7 ms); 2 cm
+  /// brought them to +4.0 / +8.7 ms. Tune on the robot.
+  Scalar_ max_shift_m = Scalar_(0.02);
   /// Impact errors beyond this are pushes or missed steps, not a tilt, s (assumed: a quarter step at 4 steps/s).
   Scalar_ max_error_s = Scalar_(0.06);
 
