@@ -45,7 +45,26 @@ if(TARGET legkit_import)
   set_tests_properties(import_refuses_coupled PROPERTIES PASS_REGULAR_EXPRESSION "refused: joint equality")
   set_tests_properties(import_refuses_not_mirrored PROPERTIES PASS_REGULAR_EXPRESSION "refused: the legs are not mirror")
   set_tests_properties(import_refuses_hand PROPERTIES PASS_REGULAR_EXPRESSION "refused: limb 'l_arm' branches")
-  set_tests_properties(import_op3 import_unitree_g1 import_urdf import_named_legs import_unitree_g1_is_the_committed_header
+  # Robots nobody wrote by hand: seeded random bipeds (random_biped_mjcf.cpp),
+  # one per leg family of ik/leg_ik.hpp (seed 5: hip X-Y-Z, ankle X-Y; 7:
+  # X-Y-Z, Y-X; 9: Y-X-Z, Y-X; 17: Y-X-Z, X-Y; 6: Z-X-Y, Y-X; 11: Z-X-Y, X-Y),
+  # each written, imported and checked: FK and CoM against MuJoCo, and the
+  # generated LegIk, which must be recognised and meet 99.9 % of the targets.
+  add_executable(random_biped_mjcf random_biped_mjcf.cpp)
+  target_link_libraries(random_biped_mjcf PRIVATE Eigen3::Eigen legkit_warnings)
+  target_compile_features(random_biped_mjcf PRIVATE cxx_std_20)
+  set(_random_bipeds)
+  foreach(_seed 5 7 9 17 6 11)
+    add_test(NAME write_random_biped_${_seed} COMMAND random_biped_mjcf ${_seed} ${_imported}/random_biped_${_seed}.xml)
+    add_test(NAME import_random_biped_${_seed}
+             COMMAND legkit_import ${_imported}/random_biped_${_seed}.xml --ns random_biped_${_seed}
+                     --out ${_imported}/random_biped_${_seed}.hpp)
+    set_tests_properties(write_random_biped_${_seed} PROPERTIES FIXTURES_SETUP random_biped_${_seed})
+    set_tests_properties(import_random_biped_${_seed} PROPERTIES FIXTURES_REQUIRED random_biped_${_seed}
+                         FAIL_REGULAR_EXPRESSION "no closed-form family;fewer than 99.9 %")
+    list(APPEND _random_bipeds write_random_biped_${_seed} import_random_biped_${_seed})
+  endforeach()
+  set_tests_properties(${_random_bipeds} import_op3 import_unitree_g1 import_urdf import_named_legs import_unitree_g1_is_the_committed_header
                        import_refuses_ball import_refuses_coupled import_refuses_not_mirrored import_refuses_hand
                        PROPERTIES LABELS sim TIMEOUT 300)
 

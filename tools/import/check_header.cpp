@@ -5,8 +5,13 @@
 // compares, with the root body at its model pose, every joint's anchor and
 // axis, both soles' poses, the whole-robot CoM and the total mass with
 // MuJoCo's, prints the worst errors and exits 1 if one exceeds the tolerance.
+// Then, if the leg is of a closed-form family (ik/leg_ik.hpp), the generated
+// LegIk on both legs: round trips from random leg configurations, every ok
+// answer checked on the leg chain's FK; exit 1 if one is wrong.
 //   usage: check MODEL [TRIALS=1000] [SEED=1] [TOLERANCE=1e-9]
 #include LEGKIT_IMPORTED_HEADER
+
+#include "legkit/ik/leg_ik.hpp"
 
 #include <mujoco/mujoco.h>
 
@@ -43,6 +48,67 @@ void check_chain(const mjModel* m, const mjData* d, const Pose<double>& X_RootWo
     const Vec3<double> anchor = X_RootWorld * v3(d->xanchor + 3 * j), axis = X_RootWorld.R * v3(d->xaxis + 3 * j);
     w.anchor = std::max(w.anchor, (anchor - X_PelvisBase * data.p_axis[i]).norm());
     w.axis = std::max(w.axis, (axis - X_PelvisBase.R * data.axis[i]).norm());
+  }
+}
+
+struct IkTally {
+  int n = 0, ok = 0, wrong_ok = 0;
+  double worst_p = 0, worst_R = 0;
+};
+
+/// Round trips of the generated leg IK on one leg: q uniform in the limits,
+/// its sole pose the target; an ok answer is wrong if its FK misses by more
+/// than tol.
+template <class LegChain_> IkTally leg_ik_round_trips(Side side, int trials, std::mt19937& rng, double tol) {
+  IkTally t;
+  const ChainGeometry<LegChain_, double> g = robot::leg_geometry<double>(side);
+  LegIk<LegChain_, double> ik(g);  // solve() keeps its FK cache
+  const Model<LegChain_, double> leg(g);
+  Data<LegChain_, double> d;
+  for (int i = 0; i < trials; ++i) {
+    Vec<double, LegChain_::dof> q;
+    for (int k = 0; k < LegChain_::dof; ++k) q(k) = std::uniform_real_distribution<double>(leg.q_lower(k), leg.q_upper(k))(rng);
+    const Pose<double> X = forward_kinematics(leg, d, q);
+    const auto r = ik.solve(X);
+    ++t.n;
+    if (!r.ok()) continue;
+    ++t.ok;
+    const Pose<double> Xr = forward_kinematics(leg, d, r.q);
+    const double ep = (Xr.p - X.p).norm(), eR = Eigen::AngleAxisd(Mat3<double>(Xr.R.transpose() * X.R)).angle();
+    t.worst_p = std::max(t.worst_p, ep);
+    t.worst_R = std::max(t.worst_R, eR);
+    t.wrong_ok += ep <= tol && eR <= tol ? 0 : 1;
+  }
+  return t;
+}
+
+/// The generated leg IK's check (see the file comment); false on a wrong ok.
+/// A template, so that a leg of no family never instantiates LegIk.
+template <class LegChain_> bool check_leg_ik(int trials, unsigned seed, double tol) {
+  constexpr LegIkFamily family = detail::leg_ik_family<LegChain_>();
+  if constexpr (family == LegIkFamily::none) {
+    (void)trials, (void)seed, (void)tol;
+    std::printf("leg IK: the leg chain is of no closed-form family (ik/leg_ik.hpp): use solve_ik for it\n");
+    return true;
+  } else {
+    const LegIk<LegChain_, double> ik(robot::leg_geometry<double>(Side::left));
+    const auto& fit = ik.fit();
+    std::printf("leg IK, LegIk<LegChain, double>: family %s, %s (hip axes miss %.3g m, ankle axes %.3g m)\n",
+                family == LegIkFamily::six_dof ? "six_dof" : "fumanoid",
+                !fit.valid ? "INVALID geometry" : fit.exact ? "exact closed form" : "closed form + Newton steps",
+                double(fit.hip_axes_miss), double(fit.ankle_axes_miss));
+    std::mt19937 rng(seed + 1000u);
+    bool pass = fit.valid;
+    for (const Side side : {Side::left, Side::right}) {
+      const IkTally t = leg_ik_round_trips<LegChain_>(side, trials, rng, tol);
+      std::printf("  %s leg, %d round trips from random configurations: %d ok (%.2f %%), %d wrong ok, worst %.3g m / %.3g rad\n",
+                  side == Side::left ? "left" : "right", t.n, t.ok, 100.0 * t.ok / std::max(1, t.n), t.wrong_ok, t.worst_p,
+                  t.worst_R);
+      if (t.ok < 0.999 * t.n) std::printf("  note: the leg IK met fewer than 99.9 %% of these reachable targets\n");
+      pass = pass && t.wrong_ok == 0;
+    }
+    std::printf("  %s\n", pass ? "pass (no wrong answer reported ok)" : "FAIL");
+    return pass;
   }
 }
 
@@ -127,5 +193,6 @@ int main(int argc, char** argv) {
   std::printf("  worst error %.3g (tolerance %.3g): %s\n", worst, tol, worst <= tol ? "pass" : "FAIL");
   mj_deleteData(d);
   mj_deleteModel(m);
-  return worst <= tol ? 0 : 1;
+  const bool ik_pass = check_leg_ik<robot::LegChain>(trials, seed, tol);
+  return worst <= tol && ik_pass ? 0 : 1;
 }
