@@ -48,7 +48,8 @@ if(TARGET legkit_import)
   # Robots nobody wrote by hand: seeded random bipeds (random_biped_mjcf.cpp),
   # one per leg family of ik/leg_ik.hpp (seed 5: hip X-Y-Z, ankle X-Y; 7:
   # X-Y-Z, Y-X; 9: Y-X-Z, Y-X; 17: Y-X-Z, X-Y; 6: Z-X-Y, Y-X; 11: Z-X-Y, X-Y),
-  # each written, imported and checked: FK and CoM against MuJoCo, and the
+  # with waists of 3, 0, 3, 2, 2, 3 joints, arms and heads; each written,
+  # imported and checked: FK and CoM of every joint against MuJoCo, and the
   # generated LegIk, which must be recognised and meet 99.9 % of the targets.
   add_executable(random_biped_mjcf random_biped_mjcf.cpp)
   target_link_libraries(random_biped_mjcf PRIVATE Eigen3::Eigen legkit_warnings)

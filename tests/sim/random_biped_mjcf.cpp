@@ -6,6 +6,8 @@
 // 10° (quaternions, axis-angle or Euler angles, as model files give them),
 // joint anchors off their body's origin, a size from 0.5 to 2 times a kid-size
 // robot's and random masses; the right leg the mirror image of the left.
+// Above the pelvis a waist of 0-3 joints up to the torso, mirrored arms of 2-4
+// joints and a head of 1-2, with random axes, signs and tilts.
 //   usage: random_biped_mjcf SEED OUT.xml
 #include <Eigen/Geometry>
 
@@ -14,9 +16,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -66,34 +70,57 @@ std::string orientation(const Eigen::Quaterniond& q, int form) {
   return o.str();
 }
 
-void write_leg(std::ostream& out, const std::array<LegBody, 6>& leg, const std::string& side, bool right,
-               const Eigen::Vector3d& sole_box, const Eigen::Vector3d& sole_pos) {
-  std::string indent = "      ";
-  for (std::size_t i = 0; i < leg.size(); ++i) {
-    const LegBody& b = leg[i];
+/// A chain of bodies nested in one another, `inner` written inside the last
+/// one; `right`: the y-mirror of the numbers (the same axes, so a rotation
+/// about x or z turns the other way and its range is mirrored).
+void write_chain(std::ostream& out, const std::vector<LegBody>& chain, const std::string& prefix, bool right,
+                 std::string indent, const std::function<void(std::ostream&, const std::string&)>& inner) {
+  for (const LegBody& b : chain) {
     const Eigen::Vector3d p(b.p.x(), right ? -b.p.y() : b.p.y(), b.p.z());
     const Eigen::Quaterniond R = right ? mirrored(b.R) : b.R;
     const Eigen::Vector3d jp(b.joint_pos.x(), right ? -b.joint_pos.y() : b.joint_pos.y(), b.joint_pos.z());
     const Eigen::Vector3d c(b.com.x(), right ? -b.com.y() : b.com.y(), b.com.z());
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
     a(b.axis) = b.sign;
-    // The same axis on both sides: a y-mirror turns a rotation about x or z the other way.
     const bool flips = right && b.axis != 1;
     const double lo = flips ? -b.upper : b.lower, hi = flips ? -b.lower : b.upper;
-    out << indent << "<body name=\"" << side << b.name << "\" pos=\"" << v3(p) << '"' << orientation(R, b.orientation_form)
+    out << indent << "<body name=\"" << prefix << b.name << "\" pos=\"" << v3(p) << '"' << orientation(R, b.orientation_form)
         << ">\n";
     out << indent << "  <inertial pos=\"" << v3(c) << "\" mass=\"" << b.mass << "\" diaginertia=\"" << v3(b.inertia)
         << "\"/>\n";
-    out << indent << "  <joint name=\"" << side << b.name << "_joint\" type=\"hinge\" pos=\"" << v3(jp) << "\" axis=\""
+    out << indent << "  <joint name=\"" << prefix << b.name << "_joint\" type=\"hinge\" pos=\"" << v3(jp) << "\" axis=\""
         << v3(a) << "\" limited=\"true\" range=\"" << lo << ' ' << hi << "\"/>\n";
     indent += "  ";
   }
-  out << indent << "<geom name=\"" << side << "sole\" type=\"box\" size=\"" << v3(sole_box) << "\" pos=\""
-      << v3(Eigen::Vector3d(sole_pos.x(), right ? -sole_pos.y() : sole_pos.y(), sole_pos.z())) << "\" mass=\"0\"/>\n";
-  for (std::size_t i = leg.size(); i-- > 0;) {
+  inner(out, indent);
+  for (std::size_t i = chain.size(); i-- > 0;) {
     indent.resize(indent.size() - 2);
     out << indent << "</body>\n";
   }
+}
+
+/// A link of an upper-body chain: along `down` (m), any axis and sign, tilted
+/// up to `tilt` rad unless `centred` (then turned about y only, so that the
+/// waist stays on the plane of symmetry, as the importer finds it).
+LegBody upper_link(Rng& r, double s, const std::string& name, const Eigen::Vector3d& p, double tilt, bool centred) {
+  LegBody b;
+  b.name = name;
+  b.p = p;
+  b.axis = r.pick(3);
+  b.sign = r.pick(2) == 0 ? 1 : -1;
+  b.orientation_form = r.pick(3);
+  if (tilt > 0) {
+    const Eigen::Vector3d axis =
+        centred ? Eigen::Vector3d::UnitY() : Eigen::Vector3d(r.u(-1, 1), r.u(-1, 1), r.u(-1, 1)).normalized();
+    b.R = Eigen::Quaterniond(Eigen::AngleAxisd(r.u(-tilt, tilt), axis));
+  }
+  if (!centred && r.pick(4) == 0) b.joint_pos = s * Eigen::Vector3d(r.u(-0.01, 0.01), r.u(-0.01, 0.01), r.u(-0.01, 0.01));
+  b.lower = -r.u(0.3, 2.5);
+  b.upper = r.u(0.3, 2.5);
+  b.mass = s * s * s * r.u(0.02, 0.5);
+  b.com = s * Eigen::Vector3d(r.u(-0.02, 0.02), centred ? 0.0 : r.u(-0.02, 0.02), r.u(-0.03, 0.03));
+  b.inertia = b.mass * s * s * r.u(1e-4, 1e-3) * Eigen::Vector3d(r.u(1, 1.5), r.u(1, 1.5), r.u(1, 1.5));
+  return b;
 }
 
 }  // namespace
@@ -110,7 +137,7 @@ int main(int argc, char** argv) {
   static constexpr std::array<std::array<int, 3>, 3> hips{{{2, 0, 1}, {1, 0, 2}, {0, 1, 2}}};
   const std::array<int, 3> hip = hips[static_cast<std::size_t>(r.pick(3))];
   const bool ankle_pitch_first = r.pick(2) == 0;
-  std::array<LegBody, 6> leg;
+  std::vector<LegBody> leg(6);
   const char* names[6] = {"hip1", "hip2", "hip3", "knee", "ankle1", "ankle2"};
   const double tilt = 10.0 * 3.14159265358979323846 / 180.0;
   for (std::size_t i = 0; i < 6; ++i) {
@@ -146,10 +173,32 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d sole_pos(s * r.u(0.0, 0.02), s * r.u(-0.005, 0.005), -s * r.u(0.02, 0.04) - 0.004);
   const double pelvis_mass = s * s * s * r.u(0.5, 2.0);
 
+  // The upper body: a waist of 0-3 joints on the plane of symmetry up to the
+  // torso (its last body; with none, the limbs hang from the pelvis), arms of
+  // 2-4 joints at the torso's sides, a head of 1-2 joints on top.
+  const int n_waist = r.pick(4), n_arm = 2 + r.pick(3), n_head = 1 + r.pick(2);
+  std::vector<LegBody> waist, arm, head;
+  for (int i = 0; i < n_waist; ++i) {
+    waist.push_back(upper_link(r, s, "waist" + std::to_string(i + 1),
+                               s * Eigen::Vector3d(r.u(-0.02, 0.02), 0.0, i == 0 ? r.u(0.03, 0.08) : r.u(0.0, 0.04)), tilt, true));
+    if (i + 1 == n_waist) {  // the torso: its joint on its frame (the importer's condition)
+      waist.back().sign = 1;
+      waist.back().R = Eigen::Quaterniond::Identity();
+    }
+  }
+  for (int i = 0; i < n_arm; ++i)
+    arm.push_back(upper_link(r, s, "arm" + std::to_string(i + 1),
+                             i == 0 ? Eigen::Vector3d(s * r.u(-0.02, 0.02), s * r.u(0.06, 0.1), s * r.u(0.05, 0.15))
+                                    : s * Eigen::Vector3d(r.u(-0.02, 0.02), r.u(-0.02, 0.02), -r.u(0.0, 0.1)),
+                             tilt, false));
+  for (int i = 0; i < n_head; ++i)
+    head.push_back(upper_link(r, s, "head" + std::to_string(i + 1),
+                              s * Eigen::Vector3d(r.u(-0.02, 0.02), 0.0, i == 0 ? r.u(0.1, 0.2) : r.u(0.0, 0.03)), 0.0, true));
+
   const char* xyz = "XYZ";
-  char topology[96];
-  std::snprintf(topology, sizeof topology, "hip %c-%c-%c, knee Y, ankle %s, size %.2f", xyz[hip[0]], xyz[hip[1]], xyz[hip[2]],
-                ankle_pitch_first ? "Y-X" : "X-Y", s);
+  char topology[160];
+  std::snprintf(topology, sizeof topology, "hip %c-%c-%c, knee Y, ankle %s, size %.2f; waist %d, arms %d, head %d joints",
+                xyz[hip[0]], xyz[hip[1]], xyz[hip[2]], ankle_pitch_first ? "Y-X" : "X-Y", s, n_waist, n_arm, n_head);
   std::printf("random biped %u: %s\n", seed, topology);
   std::ofstream out(argv[2]);
   out.precision(17);
@@ -158,8 +207,19 @@ int main(int argc, char** argv) {
   out << "    <body name=\"pelvis\" pos=\"0 0 " << 0.6 * s << "\">\n      <freejoint/>\n";
   out << "      <inertial pos=\"" << v3(s * Eigen::Vector3d(r.u(-0.01, 0.01), 0, r.u(0.0, 0.05))) << "\" mass=\"" << pelvis_mass
       << "\" diaginertia=\"" << v3(pelvis_mass * s * s * Eigen::Vector3d(2e-3, 2e-3, 2e-3)) << "\"/>\n";
-  write_leg(out, leg, "l_", false, sole_box, sole_pos);
-  write_leg(out, leg, "r_", true, sole_box, sole_pos);
+  const auto sole = [&](bool right) {
+    return [&, right](std::ostream& o, const std::string& indent) {
+      o << indent << "<geom name=\"" << (right ? "r_" : "l_") << "sole\" type=\"box\" size=\"" << v3(sole_box) << "\" pos=\""
+        << v3(Eigen::Vector3d(sole_pos.x(), right ? -sole_pos.y() : sole_pos.y(), sole_pos.z())) << "\" mass=\"0\"/>\n";
+    };
+  };
+  write_chain(out, leg, "l_", false, "      ", sole(false));
+  write_chain(out, leg, "r_", true, "      ", sole(true));
+  write_chain(out, waist, "", false, "      ", [&](std::ostream& o, const std::string& indent) {
+    write_chain(o, arm, "l_", false, indent, [](std::ostream&, const std::string&) {});
+    write_chain(o, arm, "r_", true, indent, [](std::ostream&, const std::string&) {});
+    write_chain(o, head, "", false, indent, [](std::ostream&, const std::string&) {});
+  });
   out << "    </body>\n  </worldbody>\n</mujoco>\n";
   return out ? 0 : 1;
 }
