@@ -201,6 +201,37 @@ TEST_CASE("Numeric IK tells unreachable from stuck: beyond the reach is out_of_r
   }
 }
 
+TEST_CASE_TEMPLATE("The reach bound holds on chains of every joint kind: no configuration reaches past it, so a reachable "
+                   "target is never out_of_reach", S, float, double) {
+  // The synthetic chain (support/chains.hpp): revolute, prismatic, DH rows, parallelogram bars, fixed joints,
+  // rotated placements; prismatic travel ±1.5 m (its limits).
+  double closest = 0;  // the largest share of the bound a tip reached
+  for (unsigned geometry = 1; geometry <= 10; ++geometry) {
+    const Model<SyntheticChain, S> model(synthetic_geometry(geometry));
+    Data<SyntheticChain, S> data;
+    const S reach = detail::reach_bound(model);
+    REQUIRE(detail::is_finite(reach));
+    std::mt19937 rng(300 + geometry);
+    IkOptions<S> o;
+    o.restarts = 0;
+    o.max_iterations = 5;  // the status of interest is decided before any descent
+    S farthest(0);
+    for (int n = 0; n < 500; ++n) {
+      const auto q = random_configuration(model, rng);
+      PoseTask<S> task;
+      task.X_target = forward_kinematics(model, data, q);
+      const S r = (task.X_target.p - model.joints[0].p0).norm();
+      farthest = r > farthest ? r : farthest;
+      REQUIRE(r <= reach);
+      CHECK(solve_ik(model, data, random_configuration(model, rng), o, task).status != IkStatus::out_of_reach);
+    }
+    INFO("geometry " << geometry << ": farthest tip " << farthest << " m of the bound " << reach << " m");
+    CHECK(farthest > S(0.2) * reach);  // the configurations explore the chain, the bound is not vacuous
+    closest = std::max(closest, double(farthest / reach));
+  }
+  MESSAGE("10 synthetic chains, 500 configurations each: the farthest tip reached ", 100.0 * closest, " % of the bound");
+}
+
 TEST_CASE("Numeric IK: a target held back by a limit is joint_limit, not singular") {
   auto g = fumanoid::leg_geometry<double>(fumanoid::Side::left);
   g.joints[0].limits = {-0.1, 0.1};  // HIP_YAW nearly locked
