@@ -3,10 +3,14 @@
 // of 72 mm and 4 steps/s, synchronised to its load cells, then stops; prints
 // its speed and steps as it goes and what it reached.
 //
-//   walk_demo [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR]
+//   walk_demo [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR] [--stabilize]
+//
+// --stabilize: the recommended stabilisers (README, "Stabilisers and the push
+// test": ankle strategy + capture-point stepping).
 //
 // --render DIR: records the walk (examples/mujoco/sim/recorder.hpp) into
 // DIR/walk_demo_ROBOT/*.png, DIR/walk_demo_ROBOT.mp4 and .webp.
+#include "push_test.hpp"
 #include "walk_runner.hpp"
 
 #include <cmath>
@@ -38,8 +42,10 @@ int main(int argc, char** argv) try {
       s.csv_path = argv[++i];
     } else if (arg("--render")) {
       s.render.dir = argv[++i];
+    } else if (std::strcmp(argv[i], "--stabilize") == 0) {
+      s.stabilizer = sim::recommended_stabilizer();
     } else {
-      std::fprintf(stderr, "usage: %s [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR]\n",
+      std::fprintf(stderr, "usage: %s [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR] [--stabilize]\n",
                    argv[0]);
       return 2;
     }
@@ -96,7 +102,10 @@ int main(int argc, char** argv) try {
   const double walked = x_stand - r.p_start.x(), took = t_stand - r.walk_start_s;
   const double on_time = 100.0 * r.timing[static_cast<std::size_t>(gait::ImpactTiming::on_time)] / std::max(1, r.steps);
   const double late = 100.0 * r.timing[static_cast<std::size_t>(gait::ImpactTiming::late)] / std::max(1, r.steps);
-  std::printf("\nresult: %s\n", r.fell ? "FELL" : "no fall");
+  // A fall is either check's: the harness' (tilt, torso height) or the walker's own detector.
+  const bool fell = r.fell || r.walker_fallen;
+  std::printf("\nresult: %s%s\n", r.fell ? "FELL" : r.walker_fallen ? "FELL (the walker's fall detector)" : "no fall",
+              r.left_field ? "; left the field, the run ended there" : "");
   std::printf("  walked %.2f m in %.1f s from start() to standing again: mean %.1f cm/s (%.0f %% of %.1f); %d steps\n",
               walked, took, 100 * walked / took, 100 * walked / took / v, 100 * v, r.steps);
   std::printf("  drift: %+.2f m sideways, %+.1f deg yaw; walker odometry says %.2f m\n", r.lateral_drift_m,
@@ -106,7 +115,7 @@ int main(int argc, char** argv) try {
   std::printf("  IK clamped in %d frames; rejected targets %d; real-time factor %.1f\n", r.ik_clamped_frames,
               r.rejected_targets, r.real_time_factor);
   if (!s.render.dir.empty()) std::printf("%s", sim::summary(r.render).c_str());
-  return r.fell ? 1 : 0;
+  return fell ? 1 : 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "walk_demo: %s\n", e.what());
   return 1;

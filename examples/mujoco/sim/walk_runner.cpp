@@ -68,6 +68,11 @@ template <class S> struct LipmOpenLoopPolicies : gait::DefaultPolicies<S> {
 template <class S> struct SineOpenLoopPolicies : SinePolicies<S> {
   using Contact = gait::NoContactSensing<S>;
 };
+/// The stabilisers on a robot without foot load cells: those that need the
+/// cells output nothing (no_support_load); the capture point runs on the IMU.
+template <class S> struct StabilizedOpenLoopPolicies : StabilizedPolicies<S> {
+  using Contact = gait::NoContactSensing<S>;
+};
 template <class S> struct PreviewPolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::PreviewSway<S>;
 };
@@ -457,6 +462,7 @@ WalkResult run_walk(const WalkSetup& setup_in) {
     perturb(sim, setup.perturb, setup);
     if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
     const unitree_g1::WalkAdaptor<double> robot;
+    if (setup.stabilizer) return run_robot<StabilizedOpenLoopPolicies>(sim, robot, setup, 0.0);
     return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmOpenLoopPolicies>(sim, robot, setup, 0.0)
                                                        : run_robot<SineOpenLoopPolicies>(sim, robot, setup, 0.0);
   }
