@@ -555,14 +555,27 @@ TEST_CASE_TEMPLATE("bad input is reported and held; the targets stay finite and 
     CHECK(inside(f.q, robot.lower(), robot.upper()));
   }
   SUBCASE("invalid parameters: the stance, reported, no walking") {
-    WalkerParams<S> bad;
-    bad.steps_per_s = S(0);
-    auto v = make_walker(robot, bad);
-    v.start();
-    const auto f = v.update(s);
-    CHECK(!f.report.config_valid);
-    CHECK(f.state == WalkerState::standing);
-    CHECK((f.q - robot.stance()).norm() == S(0));
+    // 0, a subnormal (its step period overflows: found by fuzz_walker), just below the 0.1 bound, above 20.
+    for (const S f_step : {S(0), std::numeric_limits<S>::denorm_min(), S(0.099), S(20.5)}) {
+      CAPTURE(f_step);
+      WalkerParams<S> bad;
+      bad.steps_per_s = f_step;
+      CHECK(!bad.valid());
+      auto v = make_walker(robot, bad);
+      v.start();
+      SensorReadings<S> b = s;
+      for (int k = 0; k < 20; ++k) {
+        b.time_s += 0.01;
+        const auto f = v.update(b);
+        CHECK(!f.report.config_valid);
+        CHECK(f.state == WalkerState::standing);
+        CHECK((f.q - robot.stance()).norm() == S(0));
+        CHECK((std::isfinite(f.odometry.x) && std::isfinite(f.odometry.y) && std::isfinite(f.odometry.yaw)));
+      }
+    }
+    WalkerParams<S> slowest;
+    slowest.steps_per_s = S(0.1);
+    CHECK(slowest.valid());
   }
 }
 

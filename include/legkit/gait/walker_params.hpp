@@ -18,7 +18,9 @@ namespace legkit::gait {
 
 template <class Scalar_> struct WalkerParams {
   /// Steps per second: 4, the thesis' results (§8); pendulum_step_frequency()
-  /// gives the passive-dynamic value for a leg length.
+  /// gives the passive-dynamic value for a leg length. valid() takes 0.1-20:
+  /// below a step per 10 s no gait is meant, and a tiny value (a float
+  /// subnormal, found by fuzz_walker) made the step period overflow to inf.
   Scalar_ steps_per_s = Scalar_(4);
   /// Step height h, m (assumed: 2 cm for a 60 cm robot; tune on the robot).
   Scalar_ lift_m = Scalar_(0.02);
@@ -53,7 +55,7 @@ template <class Scalar_> struct WalkerParams {
 
   [[nodiscard]] bool valid() const noexcept {
     using std::isfinite;
-    return isfinite(steps_per_s) && steps_per_s > Scalar_(0) && steps_per_s <= Scalar_(20) && isfinite(lift_m) &&
+    return isfinite(steps_per_s) && steps_per_s >= Scalar_(0.1) && steps_per_s <= Scalar_(20) && isfinite(lift_m) &&
            lift_m >= Scalar_(0) && lift_m < Scalar_(1) && isfinite(sync_window) && sync_window >= Scalar_(0) &&
            sync_window <= Scalar_(1) && isfinite(max_wait) && max_wait >= Scalar_(0) && max_wait <= Scalar_(10) &&
            isfinite(stance_widening_m) && std::abs(stance_widening_m) < Scalar_(1) && isfinite(torso_offset_x_m) &&
