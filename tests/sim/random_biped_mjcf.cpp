@@ -37,8 +37,8 @@ std::string v3(const Eigen::Vector3d& v) {
   return o.str();
 }
 
-/// One leg body: its placement, joint, mass; the left leg's numbers, mirrored for the right.
-struct LegBody {
+/// One body of a chain: its placement, joint, mass; the left side's numbers, mirrored for the right.
+struct Body {
   std::string name;
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Quaterniond R = Eigen::Quaterniond::Identity();
@@ -73,9 +73,9 @@ std::string orientation(const Eigen::Quaterniond& q, int form) {
 /// A chain of bodies nested in one another, `inner` written inside the last
 /// one; `right`: the y-mirror of the numbers (the same axes, so a rotation
 /// about x or z turns the other way and its range is mirrored).
-void write_chain(std::ostream& out, const std::vector<LegBody>& chain, const std::string& prefix, bool right,
+void write_chain(std::ostream& out, const std::vector<Body>& chain, const std::string& prefix, bool right,
                  std::string indent, const std::function<void(std::ostream&, const std::string&)>& inner) {
-  for (const LegBody& b : chain) {
+  for (const Body& b : chain) {
     const Eigen::Vector3d p(b.p.x(), right ? -b.p.y() : b.p.y(), b.p.z());
     const Eigen::Quaterniond R = right ? mirrored(b.R) : b.R;
     const Eigen::Vector3d jp(b.joint_pos.x(), right ? -b.joint_pos.y() : b.joint_pos.y(), b.joint_pos.z());
@@ -102,8 +102,8 @@ void write_chain(std::ostream& out, const std::vector<LegBody>& chain, const std
 /// A link of an upper-body chain: along `down` (m), any axis and sign, tilted
 /// up to `tilt` rad unless `centred` (then turned about y only, so that the
 /// waist stays on the plane of symmetry, as the importer finds it).
-LegBody upper_link(Rng& r, double s, const std::string& name, const Eigen::Vector3d& p, double tilt, bool centred) {
-  LegBody b;
+Body upper_link(Rng& r, double s, const std::string& name, const Eigen::Vector3d& p, double tilt, bool centred) {
+  Body b;
   b.name = name;
   b.p = p;
   b.axis = r.pick(3);
@@ -137,11 +137,11 @@ int main(int argc, char** argv) {
   static constexpr std::array<std::array<int, 3>, 3> hips{{{2, 0, 1}, {1, 0, 2}, {0, 1, 2}}};
   const std::array<int, 3> hip = hips[static_cast<std::size_t>(r.pick(3))];
   const bool ankle_pitch_first = r.pick(2) == 0;
-  std::vector<LegBody> leg(6);
+  std::vector<Body> leg(6);
   const char* names[6] = {"hip1", "hip2", "hip3", "knee", "ankle1", "ankle2"};
   const double tilt = 10.0 * 3.14159265358979323846 / 180.0;
   for (std::size_t i = 0; i < 6; ++i) {
-    LegBody& b = leg[i];
+    Body& b = leg[i];
     b.name = names[i];
     b.axis = i < 3 ? hip[i] : i == 3 ? 1 : (i == 4) == ankle_pitch_first ? 1 : 0;
     b.sign = r.pick(2) == 0 ? 1 : -1;
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
   // torso (its last body; with none, the limbs hang from the pelvis), arms of
   // 2-4 joints at the torso's sides, a head of 1-2 joints on top.
   const int n_waist = r.pick(4), n_arm = 2 + r.pick(3), n_head = 1 + r.pick(2);
-  std::vector<LegBody> waist, arm, head;
+  std::vector<Body> waist, arm, head;
   for (int i = 0; i < n_waist; ++i) {
     waist.push_back(upper_link(r, s, "waist" + std::to_string(i + 1),
                                s * Eigen::Vector3d(r.u(-0.02, 0.02), 0.0, i == 0 ? r.u(0.03, 0.08) : r.u(0.0, 0.04)), tilt, true));
