@@ -1,10 +1,11 @@
 // The stabilisers (stabilize/*.hpp: ankle, hip, sagittal ankle, tilt
-// reduction, arm swing, V feet, capture-point stepping) on fuzzed parameters
+// reduction, arm swing, V feet, capture-point stepping, gyro feedback) on fuzzed parameters
 // and fuzzed frames (load cells, contact, walker state, step timing, tilt,
 // IMU rates, dt). Each runs alone on the same frames, so each bound is its own.
 // Oracles: every output finite; each correction within its parameter's bound
 // (ankle and sagittal ankle: threshold; hip: max_hip_rad; tilt: max_shift_m;
-// arms: max_rad; capture point: max_step_m); invalid parameters give
+// arms: max_rad; capture point: max_step_m; gyro feedback: max_rad on each
+// joint); invalid parameters give
 // invalid_config and no output at all.
 #include <cmath>
 
@@ -12,6 +13,7 @@
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
 #include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/tilt_reduction.hpp"
@@ -105,6 +107,14 @@ template <class S> void stabilizers(legkit::fuzz::Input& in) {
   if (in.flag()) cp.max_inward_m = in.number<S>(0.0, 0.02);
   if (in.flag()) cp.max_rate_m_s = in.number<S>(0.0, 2.0);
   if (in.flag()) cp.return_tau_s = in.number<S>(0.0, 3.0);
+  st::GyroFeedbackParams<S> gp;
+  if (in.flag()) gp.hip_roll_per_rad_s = in.number<S>(-2.0, 2.0);
+  if (in.flag()) gp.ankle_roll_per_rad_s = in.number<S>(-2.0, 2.0);
+  if (in.flag()) gp.hip_pitch_per_rad_s = in.number<S>(-2.0, 2.0);
+  if (in.flag()) gp.ankle_pitch_per_rad_s = in.number<S>(-2.0, 2.0);
+  if (in.flag()) gp.max_rad = in.number<S>(0.0, 0.3);
+  if (in.flag()) gp.tau_s = in.number<S>(0.0, 0.1);
+  if (in.flag()) gp.legs = static_cast<st::LegSet>(in.integer(0, 3));
 
   st::AnkleStrategy<S> ankle(ap);
   st::HipStrategy<S> hip(hp);
@@ -113,6 +123,7 @@ template <class S> void stabilizers(legkit::fuzz::Input& in) {
   st::ArmSwing<S> arms(mp);
   st::VFootPlacement<S> v(vp);
   st::CapturePointStepping<S> capture(cp);
+  st::GyroFeedback<S> gyro(gp);
 
   legkit::SensorReadings<S> sensors;
   gait::StabilizerInput<S> frame;
@@ -154,6 +165,13 @@ template <class S> void stabilizers(legkit::fuzz::Input& in) {
       return within(o.leg[0].shoulder_pitch_rad, mp.max_rad) && within(o.leg[1].shoulder_pitch_rad, mp.max_rad);
     });
     check("v", v, frame, [&](const auto& o) { return std::abs(o.leg[0].p_sole_m.y()) <= S(10) && o.leg[0].p_sole_m.y() >= S(0); });
+    check("gyro", gyro, frame, [&](const auto& o) {
+      for (const auto& c : o.leg)
+        if (!within(c.hip_roll_rad, gp.max_rad) || !within(c.ankle_roll_rad, gp.max_rad) ||
+            !within(c.hip_pitch_rad, gp.max_rad) || !within(c.ankle_pitch_rad, gp.max_rad))
+          return false;
+      return true;
+    });
     check("capture", capture, frame, [&](const auto& o) {
       for (const auto& c : o.leg)
         if (!within(c.p_sole_m.x(), cp.max_step_m) || !within(c.p_sole_m.y(), cp.max_step_m + cp.max_inward_m)) return false;

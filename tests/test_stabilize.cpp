@@ -3,12 +3,14 @@
 // foot edge, saturation at their limits, zero output on zero error, neutral
 // output and a reason for NaN/inf sensors, dead cells and bad parameters,
 // and the sum of several equal to the sum of their outputs; the sagittal
-// ankle strategy likewise for a load on the toes or the heel.
+// ankle strategy likewise for a load on the toes or the heel; the gyro
+// feedback's gains, bound, low-pass and leg choice.
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
 #include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
@@ -489,6 +491,133 @@ TEST_CASE_TEMPLATE("capture point: the swing foot steps toward the tipping side,
   }
 }
 
+TEST_CASE_TEMPLATE("gyro feedback: each joint gets gain × low-passed rate, bounded, on the chosen legs", S, float, double) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<S> u(S(-1), S(1));
+  for (int trial = 0; trial < 200; ++trial) {
+    GyroFeedbackParams<S> p;
+    p.hip_roll_per_rad_s = S(0.8) * u(rng);
+    p.ankle_roll_per_rad_s = S(0.8) * u(rng);
+    p.hip_pitch_per_rad_s = S(0.8) * u(rng);
+    p.ankle_pitch_per_rad_s = S(0.8) * u(rng);
+    p.max_rad = S(0.05) + S(0.1) * (u(rng) + S(1));
+    p.legs = static_cast<LegSet>(trial % 3);
+    GyroFeedback<S> g(p);
+    REQUIRE(g.config().ok());
+    Frame<S> f(trial % 2 ? Side::left : Side::right, S(0));
+    const S wx = S(0.6) * u(rng), wy = S(0.6) * u(rng);
+    f.sensors.imu.gyro_rad_s = Vec3<S>(wx, wy, S(0.5) * u(rng));  // yaw rate: unused
+    gait::StabilizerOutput<S> o;
+    for (int k = 0; k < 100; ++k) o = run(g, f.in);  // 1 s = 50 time constants: the filter has converged
+    CHECK(g.status() == StabilizerStatus::ok);
+    CHECK(g.rate_rad_s()(0) == doctest::Approx(wx).epsilon(1e-4));
+    const auto bounded = [&](S k, S w) { return std::clamp(k * w, -p.max_rad, p.max_rad); };
+    const std::size_t support = f.in.swing == Side::left ? 1 : 0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const bool on = p.legs == LegSet::both || (p.legs == LegSet::support) == (k == support);
+      const auto& c = o.leg[k];
+      CHECK(c.hip_roll_rad == doctest::Approx(on ? bounded(p.hip_roll_per_rad_s, wx) : S(0)).epsilon(1e-3));
+      CHECK(c.ankle_roll_rad == doctest::Approx(on ? bounded(p.ankle_roll_per_rad_s, wx) : S(0)).epsilon(1e-3));
+      CHECK(c.hip_pitch_rad == doctest::Approx(on ? bounded(p.hip_pitch_per_rad_s, wy) : S(0)).epsilon(1e-3));
+      CHECK(c.ankle_pitch_rad == doctest::Approx(on ? bounded(p.ankle_pitch_per_rad_s, wy) : S(0)).epsilon(1e-3));
+      for (const S v : {c.hip_roll_rad, c.ankle_roll_rad, c.hip_pitch_rad, c.ankle_pitch_rad})
+        CHECK(std::abs(v) <= p.max_rad);
+      // Nothing else moves.
+      CHECK(c.p_sole_m.isZero(0));
+      CHECK(c.yaw_rad == S(0));
+      CHECK(c.shoulder_pitch_rad == S(0));
+      CHECK(c.shoulder_roll_rad == S(0));
+    }
+    CHECK(o.torso_shift_m.isZero(0));
+    CHECK_FALSE(o.hold_step);
+  }
+  // The default parameters are the do-nothing model.
+  GyroFeedback<S> none;
+  Frame<S> f(Side::left, S(0));
+  f.sensors.imu.gyro_rad_s = Vec3<S>(S(2), S(-2), S(0));
+  for (int k = 0; k < 10; ++k) CHECK(zero(run(none, f.in)));
+}
+
+TEST_CASE_TEMPLATE("gyro feedback: the low-pass moves toward a rate step, never past it", S, float, double) {
+  GyroFeedbackParams<S> p;
+  p.hip_roll_per_rad_s = S(0.1);
+  p.max_rad = S(1);
+  GyroFeedback<S> g(p);
+  Frame<S> f(Side::left, S(0));
+  f.in.dt_s = p.tau_s;  // one frame of one time constant: half-way (the discrete first-order filter)
+  f.sensors.imu.gyro_rad_s = Vec3<S>(S(1), S(0), S(0));
+  S last = S(0);
+  for (int k = 0; k < 20; ++k) {
+    const S hip = run(g, f.in).leg[0].hip_roll_rad;
+    if (k == 0) CHECK(hip == doctest::Approx(S(0.05)).epsilon(1e-5));
+    CHECK(hip > last);
+    CHECK(hip <= S(0.1));
+    last = hip;
+  }
+  // dt 0 (the walker's first frame): the filter holds.
+  f.in.dt_s = S(0);
+  CHECK(run(g, f.in).leg[0].hip_roll_rad == last);
+}
+
+TEST_CASE_TEMPLATE("gyro feedback: standing, NaN or absurd rates, no sensors, bad parameters: neutral, with a reason", S, float, double) {
+  GyroFeedbackParams<S> p;
+  p.hip_roll_per_rad_s = S(-0.5);
+  p.ankle_pitch_per_rad_s = S(10);
+  GyroFeedback<S> g(p);
+  Frame<S> f(Side::right, S(0));
+  f.sensors.imu.gyro_rad_s = Vec3<S>(S(0.3), S(0.3), S(0));
+  for (int k = 0; k < 10; ++k) run(g, f.in);
+  for (const auto state : {gait::WalkerState::standing, gait::WalkerState::fallen}) {
+    f.in.state = state;
+    CHECK(zero(run(g, f.in)));
+    CHECK(g.status() == StabilizerStatus::inactive);
+    CHECK(g.rate_rad_s().isZero(0));  // walking again starts from rest
+  }
+  f.in.state = gait::WalkerState::walking;
+  const S top = std::numeric_limits<S>::max(), nan = std::numeric_limits<S>::quiet_NaN();
+  for (const S bad : {nan, std::numeric_limits<S>::infinity()}) {
+    f.sensors.imu.gyro_rad_s(1) = bad;
+    CHECK(zero(run(g, f.in)));
+    CHECK(g.status() == StabilizerStatus::nonfinite_input);
+  }
+  f.sensors.imu.gyro_rad_s(1) = S(0.3);
+  f.in.dt_s = nan;
+  CHECK(zero(run(g, f.in)));
+  CHECK(g.status() == StabilizerStatus::nonfinite_input);
+  f.in.dt_s = S(0.01);
+  f.in.sensors = nullptr;
+  CHECK(zero(run(g, f.in)));
+  CHECK(g.status() == StabilizerStatus::nonfinite_input);
+  f.in.sensors = &f.sensors;
+  // Finite but absurd rates, alternating in sign: finite and bounded (the filter's difference would overflow).
+  for (int k = 0; k < 20; ++k) {
+    f.sensors.imu.gyro_rad_s = Vec3<S>(k % 2 ? top : -top, k % 2 ? -top : top, S(0));
+    f.in.dt_s = k % 3 ? S(0.01) : top;
+    const auto o = run(g, f.in);
+    REQUIRE(finite(o));
+    for (const auto& c : o.leg) {
+      CHECK(std::abs(c.hip_roll_rad) <= p.max_rad);
+      CHECK(std::abs(c.ankle_pitch_rad) <= p.max_rad);
+    }
+    CHECK(g.rate_rad_s().allFinite());
+  }
+  // Parameters that fail their check: nothing, ever.
+  for (int bad = 0; bad < 5; ++bad) {
+    GyroFeedbackParams<S> q = p;
+    if (bad == 0) q.hip_roll_per_rad_s = nan;
+    if (bad == 1) q.max_rad = S(-0.1);
+    if (bad == 2) q.tau_s = S(0);
+    if (bad == 3) q.legs = static_cast<LegSet>(7);
+    if (bad == 4) q.ankle_roll_per_rad_s = S(1e6);
+    GyroFeedback<S> b(q);
+    CHECK_FALSE(b.config().ok());
+    Frame<S> h(Side::left, S(0));
+    h.sensors.imu.gyro_rad_s = Vec3<S>(S(1), S(1), S(0));
+    CHECK(zero(run(b, h.in)));
+    CHECK(b.status() == StabilizerStatus::invalid_config);
+  }
+}
+
 TEST_CASE_TEMPLATE("a sum of stabilisers outputs the sum of their outputs", S, float, double) {
   using Sum = StabilizerSum<AnkleStrategy<S>, HipStrategy<S>, VFootPlacement<S>, ArmSwing<S>, TiltReduction<S>,
                             CapturePointStepping<S>>;
@@ -576,4 +705,6 @@ template class legkit::stabilize::VFootPlacement<float>;
 template class legkit::stabilize::CapturePointStepping<float>;
 template class legkit::stabilize::SagittalAnkleStrategy<float>;
 template class legkit::stabilize::SagittalAnkleStrategy<double>;
+template class legkit::stabilize::GyroFeedback<float>;
+template class legkit::stabilize::GyroFeedback<double>;
 template class legkit::stabilize::StabilizerSum<legkit::stabilize::AnkleStrategy<double>, legkit::stabilize::HipStrategy<double>>;

@@ -103,6 +103,7 @@
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
 #include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_status.hpp"
