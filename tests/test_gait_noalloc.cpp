@@ -9,9 +9,11 @@
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
+#include "legkit/robots/unitree_g1_walk.hpp"
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
 #include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
@@ -33,7 +35,7 @@ template <class S> struct AllStabilizers : gait::DefaultPolicies<S> {
   using Stabilizer = stabilize::StabilizerSum<stabilize::AnkleStrategy<S>, stabilize::HipStrategy<S>,
                                               stabilize::TiltReduction<S>, stabilize::ArmSwing<S>,
                                               stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>,
-                                              stabilize::SagittalAnkleStrategy<S>>;
+                                              stabilize::SagittalAnkleStrategy<S>, stabilize::GyroFeedback<S>>;
 };
 
 struct Listener {
@@ -140,4 +142,26 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame with every stabiliser",
   CHECK(seen.none());
   CHECK(std::isfinite(sink));
   CHECK(la.n > 50);
+}
+
+namespace {
+/// The G1's walker (examples/mujoco/sim/walk_runner.cpp): open loop, its gyro feedback the stabiliser.
+template <class S> struct G1Policies : gait::DefaultPolicies<S> {
+  using Contact = gait::NoContactSensing<S>;
+  using Stabilizer = stabilize::GyroFeedback<S>;
+};
+}  // namespace
+
+TEST_CASE_TEMPLATE("no heap allocation in the G1's walker frame with its gyro feedback", S, float, double) {
+  const unitree_g1::WalkAdaptor<S> g1;
+  gait::WalkerParts<G1Policies<S>> parts;
+  parts.stabilizer = stabilize::GyroFeedback<S>(unitree_g1::gyro_feedback_params<S>());
+  gait::Walker<unitree_g1::WalkAdaptor<S>, G1Policies<S>> w(g1, unitree_g1::walker_params(g1), parts);
+  Listener l;
+  double sink = 0.0;
+  const auto seen = count_allocations([&] { sink = frames(w, l); });
+  INFO("operator new calls " << seen.new_calls << ", Eigen heap allocations " << seen.eigen_mallocs);
+  CHECK(seen.none());
+  CHECK(std::isfinite(sink));
+  CHECK(l.n > 20);
 }

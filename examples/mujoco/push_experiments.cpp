@@ -87,6 +87,16 @@ void apply_overrides(sim::StabilizerSetup& s) {
     else if (k == "tilt_ki") s.tilt_params.ki_m_per_s = v;
     else if (k == "tilt_max") s.tilt_params.max_shift_m = v;
     else if (k == "tilt_err") s.tilt_params.max_error_s = v;
+    else if (k.rfind("gyro_", 0) == 0) {
+      s.gyro = true;
+      if (k == "gyro_hr") s.gyro_params.hip_roll_per_rad_s = v;
+      else if (k == "gyro_ar") s.gyro_params.ankle_roll_per_rad_s = v;
+      else if (k == "gyro_hp") s.gyro_params.hip_pitch_per_rad_s = v;
+      else if (k == "gyro_ap") s.gyro_params.ankle_pitch_per_rad_s = v;
+      else if (k == "gyro_max") s.gyro_params.max_rad = v;
+      else if (k == "gyro_legs") s.gyro_params.legs = static_cast<legkit::stabilize::LegSet>(int(v));
+      else std::fprintf(stderr, "push_experiments: unknown --set %s\n", k.c_str());
+    }
     else std::fprintf(stderr, "push_experiments: unknown --set %s\n", k.c_str());
   }
 }

@@ -6,7 +6,8 @@
 //   walk_demo [--robot fumanoid|op3|g1] [--step MM] [--seed N] [--csv FILE] [--render DIR] [--stabilize]
 //
 // --stabilize: the recommended stabilisers (README, "Stabilisers and the push
-// test": ankle strategy + capture-point stepping).
+// test": ankle strategy + capture-point stepping); on the G1 they replace its
+// gyro feedback (robots/unitree_g1_walk.hpp).
 //
 // --render DIR: records the walk (examples/mujoco/sim/recorder.hpp) into
 // DIR/walk_demo_ROBOT/*.png, DIR/walk_demo_ROBOT.mp4 and .webp.
@@ -51,6 +52,7 @@ int main(int argc, char** argv) try {
     }
   }
   s.params = sim::walk_params(s.robot);
+  if (!s.stabilizer) s.gyro = sim::gyro_feedback(s.robot);  // the G1's own stabiliser
   const double f = double(s.params.steps_per_s), v = step_mm / 1000.0 * f;
   // The behaviour: start, walk straight, stop at the far end line.
   double t_stop = -1.0;
@@ -74,7 +76,11 @@ int main(int argc, char** argv) try {
   std::printf("legkit walk demo: %s in MuJoCo, the library's walker at %.0f steps/s, %.0f mm steps (theory %.1f cm/s)\n",
               sim::to_string(s.robot), f, step_mm, 100 * v);
   std::printf("  pipeline per 10 ms frame: fall check, load-cell contact, command at step boundaries (filtered, limited),\n"
-              "  oscillators (pendulum sagittal, sine lift, LIPM sway), leg IK; steps synchronised to the impacts\n\n");
+              "  oscillators (pendulum sagittal, sine lift, LIPM sway), leg IK; steps synchronised to the impacts\n");
+  if (s.gyro)
+    std::printf("  (%s: no load cells, so open loop without synchronisation; gyro feedback into the hip roll)\n",
+                sim::to_string(s.robot));
+  std::printf("\n");
   const sim::WalkResult r = sim::run_walk(s);
   std::printf("   t [s]    x [m]   speed [cm/s]   steps   walker\n");
   double last_print = -1.0;

@@ -495,6 +495,7 @@ sim::WalkSetup walk_for(sim::WalkRobot robot, const WalkCommand<double>& c, doub
   s.perturb.enabled = true;
   s.perturb.seed = 1000;
   s.perturb.yaw_deg = 0.0;
+  s.gyro = sim::gyro_feedback(robot);  // the G1's stabiliser; none for the others
   return s;
 }
 
@@ -519,9 +520,11 @@ std::vector<Scene> render_scenes() {
     s.finish_x_m = 1.0;
     scenes.push_back({"op3_forward", "ROBOTIS OP3, same walker: 72 mm steps", s});
   }
-  // The G1 on the same walker: in-place steps only (README, porting: it does not walk forward yet).
-  scenes.push_back({"g1_in_place", "Unitree G1, same walker: in-place steps at 1.39 steps/s (no forward walk yet)",
-                    walk_for(sim::WalkRobot::g1, WalkCommand<double>(0.0, 0.0, 0.0), 8.0)});
+  {  // The G1 on the same walker with its gyro feedback (README, porting, step 6): 5 cm steps for 14 s.
+    sim::WalkSetup s = walk_for(sim::WalkRobot::g1, WalkCommand<double>(0.05 * 1.39, 0.0, 0.0), 14.0);
+    s.start_x_m = -0.5;
+    scenes.push_back({"g1_forward", "Unitree G1: 5 cm steps at 1.39 steps/s, gyro feedback", s});
+  }
   return scenes;
 }
 
@@ -577,7 +580,7 @@ int render(Report& rep, const Options& o) {
       still(mid_swing(r, 4.0), "sideways");
     } else if (sc.name == "op3_forward") {
       still(mid_swing(r, 4.0), "OP3");
-    } else if (sc.name == "g1_in_place") {
+    } else if (sc.name == "g1_forward") {
       still(mid_swing(r, 4.0), "G1");
       readme_animation();
     }

@@ -4,7 +4,10 @@
 
 #include "legkit/robots/unitree_g1.hpp"
 
+#include <array>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace legkit::sim {
 
@@ -45,6 +48,21 @@ void replace(std::string& doc, const std::string& from, const std::string& to) {
   if (at == std::string::npos) throw std::runtime_error("legkit_sim: the shipped model has no " + from);
   doc.replace(at, from.size(), to);
 }
+
+/// Torque limits of the G1's actuated joints, N·m: g1.xml's actuatorfrcrange (Menagerie, Unitree's datasheet values).
+const std::array<std::pair<std::string, int>, 29> g1_torque_limits_Nm{{
+    {"left_hip_pitch_joint", 88}, {"left_hip_roll_joint", 139}, {"left_hip_yaw_joint", 88},
+    {"left_knee_joint", 139}, {"left_ankle_pitch_joint", 50}, {"left_ankle_roll_joint", 50},
+    {"right_hip_pitch_joint", 88}, {"right_hip_roll_joint", 139}, {"right_hip_yaw_joint", 88},
+    {"right_knee_joint", 139}, {"right_ankle_pitch_joint", 50}, {"right_ankle_roll_joint", 50},
+    {"waist_yaw_joint", 88}, {"waist_roll_joint", 50}, {"waist_pitch_joint", 50},
+    {"left_shoulder_pitch_joint", 25}, {"left_shoulder_roll_joint", 25}, {"left_shoulder_yaw_joint", 25},
+    {"left_elbow_joint", 25}, {"left_wrist_roll_joint", 25}, {"left_wrist_pitch_joint", 5},
+    {"left_wrist_yaw_joint", 5},
+    {"right_shoulder_pitch_joint", 25}, {"right_shoulder_roll_joint", 25}, {"right_shoulder_yaw_joint", 25},
+    {"right_elbow_joint", 25}, {"right_wrist_roll_joint", 25}, {"right_wrist_pitch_joint", 5},
+    {"right_wrist_yaw_joint", 5},
+}};
 }  // namespace
 
 RobotDescription op3_description(const WorldOptions& world) {
@@ -101,9 +119,19 @@ RobotDescription unitree_g1_description(const WorldOptions& world) {
   // The model's own integrator, MuJoCo's default 2 ms step made explicit, standard gravity.
   replace(doc, "<option integrator=\"implicit\" />",
           "<option timestep=\"0.002\" gravity=\"0 0 -9.80665\" integrator=\"implicit\"/>");
+  // The servo torque limits of the original g1.xml (its joints' actuatorfrcrange,
+  // which 2.2.2 lacks and the mesh-free copy dropped) as the actuators' forcerange.
+  for (const auto& [joint, limit_Nm] : g1_torque_limits_Nm) {
+    const std::string n = std::to_string(limit_Nm);
+    replace(doc, "joint=\"" + joint + "\" />",
+            "joint=\"" + joint + "\" forcelimited=\"true\" forcerange=\"-" + n + " " + n + "\" />");
+  }
   insert_after(doc, "<asset>", world_asset_mjcf());
   insert_after(doc, "<worldbody>", world_body_mjcf(world));
   r.mjcf = std::move(doc);
+  // The original's servos are critically damped (dampratio="1", which 2.2.2 lacks:
+  // the mesh-free copy has pure P servos; shared/data/unitree_g1/README.md).
+  r.servo_damping_ratio = 1.0;
   // Names, feet and sole points from the generated port (one source).
   r.joints.assign(unitree_g1::joint_names.begin(), unitree_g1::joint_names.end());
   r.torso_body = unitree_g1::root_body;  // the free-floating root (the harness' "torso" body)

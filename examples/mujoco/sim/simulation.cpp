@@ -54,6 +54,11 @@ Simulation::Simulation(RobotDescription description) : desc_(std::move(descripti
     for (int a = 0; a < m_->nu; ++a)
       if (m_->actuator_trntype[a] == mjTRN_JOINT && m_->actuator_trnid[2 * a] == j) act = a;
     act_.push_back(need(act, "actuator for joint " + jn));
+    if (desc_.servo_damping_ratio > 0.0) {  // bias = −kp·q − kv·q̇ (a general affine actuator's biasprm[2])
+      const double kp = m_->actuator_gainprm[mjNGAIN * act];
+      m_->actuator_biasprm[mjNBIAS * act + 2] =
+          -2.0 * desc_.servo_damping_ratio * std::sqrt(kp * m_->dof_M0[m_->jnt_dofadr[j]]);
+    }
     q_lower_(k) = m_->jnt_limited[j] ? m_->jnt_range[2 * j] : -mjPI;
     q_upper_(k) = m_->jnt_limited[j] ? m_->jnt_range[2 * j + 1] : mjPI;
   }

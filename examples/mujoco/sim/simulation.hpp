@@ -57,6 +57,10 @@ struct RobotDescription {
   std::array<std::array<std::string, 4>, 2> load_cell_sensors{};
   std::string gyro_sensor, accel_sensor;     ///< empty: no IMU sensor (ground truth is used)
   double command_resolution_rad = 0.0;       ///< servo command quantum (0: none)
+  /// > 0: each joint's position actuator also damps, kv = 2ζ·√(kp·M₀), M₀ the
+  /// joint's diagonal inertia at qpos0 (mjModel::dof_M0): a critically damped
+  /// servo for ζ = 1. For models written for MuJoCo's later `dampratio`, which 2.2.2 lacks.
+  double servo_damping_ratio = 0.0;
   LoadCellParams load_cells{};
   FallCriteria fall{};
 };

@@ -9,6 +9,7 @@
 #include "legkit/robots/op3_walk.hpp"
 #include "legkit/gait/phase_clock.hpp"
 #include "legkit/robots/unitree_g1_walk.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/sensors/center_of_pressure.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
 
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <stdexcept>
 #include <type_traits>
 
 namespace legkit::sim {
@@ -31,15 +33,13 @@ const char* to_string(WeightShiftKind k) {
 gait::WalkerParams<double> walk_params(WalkRobot r) {
   gait::WalkerParams<double> p;  // 4 steps/s (thesis §8), 2 cm lift, slow start of 4 steps
   if (r == WalkRobot::op3) p.lift_m = 0.02;  // assumed for the 0.28 m OP3 as for the FUmanoid
-  if (r == WalkRobot::g1) {
-    // The pendulum frequency of its leg, f = 1/(τ·√(l/g)) = 1.44 steps/s for
-    // l = 0.67 m (thesis §6.3, τ = 2.8): the only frequency it stepped at here
-    // (2 and 2.5 steps/s fell within 3 s); the FUmanoid's 2 cm lift (3 cm fell).
-    // The model has no foot load cells: open loop, no step synchronisation.
-    p.steps_per_s = gait::pendulum_step_frequency(unitree_g1::WalkAdaptor<double>().leg_length());
-    p.synchronise = false;
-  }
+  if (r == WalkRobot::g1) p = unitree_g1::walker_params(unitree_g1::WalkAdaptor<double>());
   return p;
+}
+
+std::optional<stabilize::GyroFeedbackParams<double>> gyro_feedback(WalkRobot r) {
+  if (r == WalkRobot::g1) return unitree_g1::gyro_feedback_params<double>();
+  return std::nullopt;
 }
 
 Behaviour constant_walk(const WalkCommand<double>& c) {
@@ -56,7 +56,7 @@ template <class S> struct StabilizedPolicies : gait::DefaultPolicies<S> {
   using Stabilizer = stabilize::StabilizerSum<stabilize::AnkleStrategy<S>, stabilize::HipStrategy<S>,
                                               stabilize::TiltReduction<S>, stabilize::ArmSwing<S>,
                                               stabilize::VFootPlacement<S>, stabilize::CapturePointStepping<S>,
-                                              stabilize::SagittalAnkleStrategy<S>>;
+                                              stabilize::SagittalAnkleStrategy<S>, stabilize::GyroFeedback<S>>;
 };
 template <class S> struct SinePolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::SineSway<S>;
@@ -72,6 +72,10 @@ template <class S> struct SineOpenLoopPolicies : SinePolicies<S> {
 /// cells output nothing (no_support_load); the capture point runs on the IMU.
 template <class S> struct StabilizedOpenLoopPolicies : StabilizedPolicies<S> {
   using Contact = gait::NoContactSensing<S>;
+};
+/// The G1's walker: open loop, the gyro feedback its stabiliser.
+template <class S> struct GyroOpenLoopPolicies : LipmOpenLoopPolicies<S> {
+  using Stabilizer = stabilize::GyroFeedback<S>;
 };
 template <class S> struct PreviewPolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::PreviewSway<S>;
@@ -410,8 +414,11 @@ WalkResult run_robot(Simulation& sim, const Adaptor& robot, const WalkSetup& set
     parts.stabilizer = typename P::Stabilizer(stabilize::AnkleStrategy<S>(ankle), stabilize::HipStrategy<S>(hip),
                                               stabilize::TiltReduction<S>(tilt), stabilize::ArmSwing<S>(arms),
                                               stabilize::VFootPlacement<S>(v), stabilize::CapturePointStepping<S>(cap),
-                                              stabilize::SagittalAnkleStrategy<S>(sag));
+                                              stabilize::SagittalAnkleStrategy<S>(sag),
+                                              stabilize::GyroFeedback<S>(st.gyro ? st.gyro_params : stabilize::GyroFeedbackParams<S>{}));
   }
+  if constexpr (std::is_same_v<typename P::Stabilizer, stabilize::GyroFeedback<S>>)
+    parts.stabilizer = stabilize::GyroFeedback<S>(*setup.gyro);
   gait::Walker<Adaptor, P> walker(robot, setup.params, parts);
   return drive(sim, walker, robot, setup);
 }
@@ -439,6 +446,8 @@ void perturb(Simulation& sim, const Perturbations& p, WalkSetup& setup) {
 
 WalkResult run_walk(const WalkSetup& setup_in) {
   WalkSetup setup = setup_in;
+  if (setup.gyro && (setup.robot != WalkRobot::g1 || setup.stabilizer || setup.weight_shift != WeightShiftKind::lipm))
+    throw std::invalid_argument("walk_runner: the gyro feedback runs on the G1 alone, with the LIPM sway, no other stabiliser");
   if (setup.robot == WalkRobot::fumanoid) {
     const fumanoid::RobotGeometry<double> g{};
     FumanoidModelOptions mo;
@@ -463,6 +472,7 @@ WalkResult run_walk(const WalkSetup& setup_in) {
     if (setup.servo_speed_scale != 1.0) sim.scale_servo_speed(setup.servo_speed_scale);
     const unitree_g1::WalkAdaptor<double> robot;
     if (setup.stabilizer) return run_robot<StabilizedOpenLoopPolicies>(sim, robot, setup, 0.0);
+    if (setup.gyro) return run_robot<GyroOpenLoopPolicies>(sim, robot, setup, 0.0);
     return setup.weight_shift == WeightShiftKind::lipm ? run_robot<LipmOpenLoopPolicies>(sim, robot, setup, 0.0)
                                                        : run_robot<SineOpenLoopPolicies>(sim, robot, setup, 0.0);
   }

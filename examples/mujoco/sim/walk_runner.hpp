@@ -14,6 +14,7 @@
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
 #include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/tilt_reduction.hpp"
@@ -56,6 +57,7 @@ struct Perturbations {
 struct StabilizerSetup {
   bool ankle = false, hip = false, tilt = false, arms = false, v_feet = false, capture = false;
   bool sagittal_ankle = false;
+  bool gyro = false;  ///< gyro feedback (off: its gains 0)
   stabilize::AnkleStrategyParams<double> ankle_params{};
   stabilize::SagittalAnkleParams<double> sagittal_params{};
   stabilize::HipStrategyParams<double> hip_params{};
@@ -63,6 +65,7 @@ struct StabilizerSetup {
   stabilize::ArmSwingParams<double> arm_params{};
   stabilize::VFootPlacementParams<double> v_params{};
   stabilize::CapturePointParams<double> capture_params{};
+  stabilize::GyroFeedbackParams<double> gyro_params{};
 };
 
 /// One push of the pendulum (thesis §8.3): the model gets the pendulum, held
@@ -103,6 +106,8 @@ using Behaviour = std::function<void(WalkControl&)>;
 
 /// The walker's parameters for a robot (each robot at its own: README table).
 gait::WalkerParams<double> walk_params(WalkRobot r);
+/// A robot's gyro feedback (the G1's stabiliser, robots/unitree_g1_walk.hpp); none for the others.
+std::optional<stabilize::GyroFeedbackParams<double>> gyro_feedback(WalkRobot r);
 
 struct WalkSetup {
   WalkRobot robot = WalkRobot::fumanoid;
@@ -118,6 +123,8 @@ struct WalkSetup {
   bool stop_at_field_edge = true;      ///< end the run when the torso leaves the field
   Perturbations perturb{};
   std::optional<StabilizerSetup> stabilizer{};  ///< none: the DefaultPolicies' NoStabilizer
+  /// The gyro feedback as the only stabiliser (G1 only, LIPM sway, `stabilizer` unset; run_walk throws otherwise).
+  std::optional<stabilize::GyroFeedbackParams<double>> gyro{};
   std::optional<PushSetup> push{};              ///< the pendulum pusher (FUmanoid only)
   double servo_speed_scale = 1.0;
   bool command_delay = false;  ///< every command one frame late (bus latency)

@@ -202,7 +202,7 @@ IkResult<Scalar_, Chain_::dof> solve_ik_once(const Model<Chain_, Scalar_>& model
   // or not, so max_iterations bounds the work exactly.
   Q g;
   Mat<S, N, N> H;
-  Eigen::Matrix<bool, N, 1> frozen;
+  Eigen::Matrix<bool, N, 1> frozen = Eigen::Matrix<bool, N, 1>::Constant(false);  // set before use (linearised); initialised for -Wmaybe-uninitialized
   bool linearised = false;  // g, H and the active set belong to the current q
   // Stagnation: accepted steps that cut the cost by less than this share, five
   // in a row, mean the error cannot be driven to zero (an unreachable target).

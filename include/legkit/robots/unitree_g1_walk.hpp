@@ -11,9 +11,11 @@
 #include "legkit/core/rotation.hpp"
 #include "legkit/gait/adaptor_state.hpp"
 #include "legkit/gait/stance.hpp"
+#include "legkit/gait/walker_params.hpp"
 #include "legkit/gait/walker_robot.hpp"
 #include "legkit/ik/leg_ik.hpp"
 #include "legkit/robots/unitree_g1.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 
 namespace legkit::unitree_g1 {
 
@@ -122,5 +124,31 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
   Body body_;
   LegIk<LegChain, Scalar_> ik_[2];
 };
+
+/// The G1's walker parameters. Tuned in MuJoCo (`walk_demo --robot g1`, README
+/// "Porting", step 6): the step frequency of its leg's pendulum (thesis §6.3,
+/// 1.39 steps/s; 2 and 2.5 fell within 3 s), a 3 cm lift (2 cm: the feet
+/// scuff and it walks slower, 4 cm fell), no step synchronisation (the
+/// model has no foot load cells).
+template <class Scalar_> [[nodiscard]] gait::WalkerParams<Scalar_> walker_params(const WalkAdaptor<Scalar_>& robot) {
+  gait::WalkerParams<Scalar_> p;
+  p.steps_per_s = gait::pendulum_step_frequency(robot.leg_length());
+  p.lift_m = Scalar_(0.03);
+  p.synchronise = false;
+  return p;
+}
+
+/// The G1's gyro feedback (its stabiliser: no load cells). Tuned in MuJoCo
+/// (`walk_demo --robot g1 --step 50`, seeds 1–6, README "Porting", step 6):
+/// the hip roll of both legs against the roll rate, −0.5 rad per rad/s up to
+/// 0.12 rad. Without it the G1's sway grows and it falls within 20 steps;
+/// 0.2 rad bounds or gains beyond −0.7 fell too; the ankles and the pitch
+/// rate added nothing there. Tune on the robot.
+template <class Scalar_> [[nodiscard]] stabilize::GyroFeedbackParams<Scalar_> gyro_feedback_params() noexcept {
+  stabilize::GyroFeedbackParams<Scalar_> g;
+  g.hip_roll_per_rad_s = Scalar_(-0.5);
+  g.max_rad = Scalar_(0.12);
+  return g;
+}
 
 }  // namespace legkit::unitree_g1
