@@ -521,7 +521,7 @@ std::vector<Scene> render_scenes() {
     scenes.push_back({"op3_forward", "ROBOTIS OP3, same walker: 72 mm steps", s});
   }
   {  // The G1 on the same walker with its gyro feedback (README, porting, step 6): 5 cm steps for 14 s.
-    sim::WalkSetup s = walk_for(sim::WalkRobot::g1, WalkCommand<double>(0.05 * 1.39, 0.0, 0.0), 14.0);
+    sim::WalkSetup s = walk_for(sim::WalkRobot::g1, WalkCommand<double>(0.05 * 1.39, 0.0, 0.0), 14.0);  // 1.39: its steps/s
     s.start_x_m = -0.5;
     scenes.push_back({"g1_forward", "Unitree G1: 5 cm steps at 1.39 steps/s, gyro feedback", s});
   }

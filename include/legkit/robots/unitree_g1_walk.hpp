@@ -127,9 +127,9 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
 
 /// The G1's walker parameters. Tuned in MuJoCo (`walk_demo --robot g1`, README
 /// "Porting", step 6): the step frequency of its leg's pendulum (thesis §6.3,
-/// 1.39 steps/s; 2 and 2.5 fell within 3 s), a 3 cm lift (2 cm: the feet
-/// scuff and it walks slower, 4 cm fell), no step synchronisation (the
-/// model has no foot load cells).
+/// 1.39 steps/s; before the gyro feedback, 2 and 2.5 fell within 3 s), a 3 cm
+/// lift (with the gyro feedback 2 cm walked a third less far; 4 cm fell with
+/// weaker feedback), no step synchronisation (the model has no foot load cells).
 template <class Scalar_> [[nodiscard]] gait::WalkerParams<Scalar_> walker_params(const WalkAdaptor<Scalar_>& robot) {
   gait::WalkerParams<Scalar_> p;
   p.steps_per_s = gait::pendulum_step_frequency(robot.leg_length());
@@ -141,9 +141,11 @@ template <class Scalar_> [[nodiscard]] gait::WalkerParams<Scalar_> walker_params
 /// The G1's gyro feedback (its stabiliser: no load cells). Tuned in MuJoCo
 /// (`walk_demo --robot g1 --step 50`, seeds 1–6, README "Porting", step 6):
 /// the hip roll of both legs against the roll rate, −0.5 rad per rad/s up to
-/// 0.12 rad. Without it the G1's sway grows and it falls within 20 steps;
-/// 0.2 rad bounds or gains beyond −0.7 fell too; the ankles and the pitch
-/// rate added nothing there. Tune on the robot.
+/// 0.12 rad. Without it the G1 walked backwards out of the field within 10 s
+/// (open loop and undamped servos: it fell after 16 steps). Bounds of 0.2 rad
+/// or more, or gains of −0.7 and beyond, fell too. Through the ankle roll or
+/// the ankle pitch instead it went backwards or fell; ankle roll added to it
+/// walked less far. Tune on the robot.
 template <class Scalar_> [[nodiscard]] stabilize::GyroFeedbackParams<Scalar_> gyro_feedback_params() noexcept {
   stabilize::GyroFeedbackParams<Scalar_> g;
   g.hip_roll_per_rad_s = Scalar_(-0.5);
