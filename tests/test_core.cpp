@@ -1,12 +1,15 @@
 // Core rotations and poses (thesis §2.2, with the Ry erratum): elementary
 // rotations, roll-pitch-yaw, the cheap axis post-rotation, the SO(3) log map
-// against Eigen's AngleAxis, pose composition and inverse.
+// against Eigen's AngleAxis, pose composition and inverse; the clamp_abs bound.
 #include "legkit/core/pose.hpp"
 #include "legkit/core/rotation.hpp"
+#include "legkit/core/scalar.hpp"
 
 #include <Eigen/Geometry>
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 using namespace legkit;
@@ -101,3 +104,24 @@ TEST_CASE_TEMPLATE("Pose: composition, action on points, inverse", S, float, dou
 
 template struct legkit::Pose<float>;
 template struct legkit::Pose<double>;
+
+TEST_CASE_TEMPLATE("clamp_abs: inside ±bound, unchanged where already inside, sign kept, idempotent, huge values", S, float,
+                   double) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), b(0.0, 2.0);
+  for (int i = 0; i < 1000; ++i) {
+    const Vec<S, 3> v(S(u(rng)), S(u(rng)), S(u(rng)));
+    const S bound = S(b(rng));
+    const Vec<S, 3> c = detail::clamp_abs(v, bound);
+    for (int k = 0; k < 3; ++k) {
+      CHECK(std::abs(c(k)) <= bound);
+      if (std::abs(v(k)) <= bound) CHECK(c(k) == v(k));
+      else CHECK(c(k) == (v(k) > S(0) ? bound : -bound));
+    }
+    CHECK(detail::clamp_abs(c, bound) == c);
+  }
+  const S big = std::numeric_limits<S>::max();
+  const Vec<S, 2> c = detail::clamp_abs(Vec<S, 2>(big, -std::numeric_limits<S>::infinity()), S(1e3));
+  CHECK(c(0) == S(1e3));
+  CHECK(c(1) == S(-1e3));
+}

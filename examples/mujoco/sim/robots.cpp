@@ -4,6 +4,7 @@
 
 #include "legkit/robots/unitree_g1.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -119,13 +120,6 @@ RobotDescription unitree_g1_description(const WorldOptions& world) {
   // The model's own integrator, MuJoCo's default 2 ms step made explicit, standard gravity.
   replace(doc, "<option integrator=\"implicit\" />",
           "<option timestep=\"0.002\" gravity=\"0 0 -9.80665\" integrator=\"implicit\"/>");
-  // The servo torque limits of the original g1.xml (its joints' actuatorfrcrange,
-  // which 2.2.2 lacks and the mesh-free copy dropped) as the actuators' forcerange.
-  for (const auto& [joint, limit_Nm] : g1_torque_limits_Nm) {
-    const std::string n = std::to_string(limit_Nm);
-    replace(doc, "joint=\"" + joint + "\" />",
-            "joint=\"" + joint + "\" forcelimited=\"true\" forcerange=\"-" + n + " " + n + "\" />");
-  }
   insert_after(doc, "<asset>", world_asset_mjcf());
   insert_after(doc, "<worldbody>", world_body_mjcf(world));
   r.mjcf = std::move(doc);
@@ -134,6 +128,14 @@ RobotDescription unitree_g1_description(const WorldOptions& world) {
   r.servo_damping_ratio = 1.0;
   // Names, feet and sole points from the generated port (one source).
   r.joints.assign(unitree_g1::joint_names.begin(), unitree_g1::joint_names.end());
+  // The servo torque limits of the original g1.xml (its joints' actuatorfrcrange,
+  // which 2.2.2 lacks and the mesh-free copy dropped), in the joints' order.
+  for (const std::string& joint : r.joints) {
+    const auto it = std::find_if(g1_torque_limits_Nm.begin(), g1_torque_limits_Nm.end(),
+                                 [&](const auto& e) { return e.first == joint; });
+    if (it == g1_torque_limits_Nm.end()) throw std::runtime_error("legkit_sim: no G1 torque limit for " + joint);
+    r.servo_torque_limits_Nm.push_back(double(it->second));
+  }
   r.torso_body = unitree_g1::root_body;  // the free-floating root (the harness' "torso" body)
   for (std::size_t f = 0; f < 2; ++f) {
     r.foot_bodies[f] = unitree_g1::foot_bodies[f];

@@ -41,6 +41,8 @@ Simulation::Simulation(RobotDescription description) : desc_(std::move(descripti
     foot_[f] = need(mj_name2id(m_, mjOBJ_BODY, desc_.foot_bodies[f].c_str()), "body " + desc_.foot_bodies[f]);
   const int n = dof();
   if (n > max_joints) throw std::runtime_error("legkit_sim: more than 32 joints");
+  if (!desc_.servo_torque_limits_Nm.empty() && desc_.servo_torque_limits_Nm.size() != desc_.joints.size())
+    throw std::runtime_error("legkit_sim: servo_torque_limits_Nm needs one limit per joint of " + desc_.name);
   commanded_ = JointVector::Zero(n);
   zero_offset_ = JointVector::Zero(n);
   q_lower_ = JointVector::Zero(n);
@@ -58,6 +60,14 @@ Simulation::Simulation(RobotDescription description) : desc_(std::move(descripti
       const double kp = m_->actuator_gainprm[mjNGAIN * act];
       m_->actuator_biasprm[mjNBIAS * act + 2] =
           -2.0 * desc_.servo_damping_ratio * std::sqrt(kp * m_->dof_M0[m_->jnt_dofadr[j]]);
+    }
+    if (!desc_.servo_torque_limits_Nm.empty()) {
+      const double limit = desc_.servo_torque_limits_Nm[static_cast<std::size_t>(k)];
+      if (!(limit > 0.0) || !std::isfinite(limit))
+        throw std::runtime_error("legkit_sim: torque limit of joint " + jn + " is not a positive number");
+      m_->actuator_forcelimited[act] = 1;
+      m_->actuator_forcerange[2 * act] = -limit;
+      m_->actuator_forcerange[2 * act + 1] = limit;
     }
     q_lower_(k) = m_->jnt_limited[j] ? m_->jnt_range[2 * j] : -mjPI;
     q_upper_(k) = m_->jnt_limited[j] ? m_->jnt_range[2 * j + 1] : mjPI;

@@ -61,6 +61,10 @@ struct RobotDescription {
   /// joint's diagonal inertia at qpos0 (mjModel::dof_M0): a critically damped
   /// servo for ζ = 1. For models written for MuJoCo's later `dampratio`, which 2.2.2 lacks.
   double servo_damping_ratio = 0.0;
+  /// Per joint in `joints` order, N·m: each position actuator's torque bound
+  /// (forcerange ±limit); empty: the model's own. For models whose limits sit
+  /// in MuJoCo's later joint `actuatorfrcrange`, which 2.2.2 lacks.
+  std::vector<double> servo_torque_limits_Nm{};
   LoadCellParams load_cells{};
   FallCriteria fall{};
 };

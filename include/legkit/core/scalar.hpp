@@ -48,6 +48,14 @@ template <class S> constexpr S clamp(const S& x, const S& lo, const S& hi) noexc
   return x < lo ? lo : (hi < x ? hi : x);
 }
 
+/// Each coefficient of v clamped to [−bound, bound] (bound ≥ 0): a sanity
+/// bound on a physical reading, so later arithmetic cannot overflow.
+template <class S, int N> [[nodiscard]] Vec<S, N> clamp_abs(const Vec<S, N>& v, const S& bound) noexcept {
+  Vec<S, N> out;
+  for (Eigen::Index i = 0; i < N; ++i) out(i) = clamp(v(i), S(-bound), bound);
+  return out;
+}
+
 /// a ./ b and a / b coefficient by coefficient, each a plain scalar division.
 /// Why not Eigen's cwiseQuotient or operator/: with NEON (ARMv7, Cortex-A8)
 /// Eigen divides float packets by a reciprocal estimate and two Newton steps,

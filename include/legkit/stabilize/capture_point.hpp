@@ -109,7 +109,7 @@ template <class Scalar_> class CapturePointStepping {
       return;
     }
     // No foot reaches a capture point a kilometre away: bounded, so the norm cannot overflow.
-    xi_ = xi_.cwiseMax(Vec2::Constant(Scalar(-1e3))).cwiseMin(Vec2::Constant(Scalar(1e3)));
+    xi_ = legkit::detail::clamp_abs(xi_, Scalar(1e3));
     const Scalar n = xi_.norm();
     const Vec2 beyond = n > params_.dead_band_m ? Vec2(xi_ * ((n - params_.dead_band_m) / n)) : Vec2::Zero();
     const std::size_t sw = side_index(in.swing);

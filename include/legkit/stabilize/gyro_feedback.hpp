@@ -79,7 +79,7 @@ template <class Scalar_> class GyroFeedback {
       return;
     }
     // No gyro reads a thousand rad/s: bounded, so the filter's difference cannot overflow.
-    const Vec2 w_bounded = w.cwiseMax(Vec2::Constant(Scalar(-1e3))).cwiseMin(Vec2::Constant(Scalar(1e3)));
+    const Vec2 w_bounded = legkit::detail::clamp_abs(w, Scalar(1e3));
     const Scalar dt = std::max(in.dt_s, Scalar(0));
     rate_ += (dt / (params_.tau_s + dt)) * (w_bounded - rate_);
     legkit::detail::flush_subnormals(rate_);
