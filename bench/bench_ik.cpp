@@ -222,6 +222,37 @@ template <class P, class G> void BM_LegIk(benchmark::State& state, P (*make)(), 
   state.counters["exact"] = ik.fit().exact ? 1.0 : 0.0;
 }
 
+/// The generated LegIk warm-started (solve with q_warm) from the same seeds
+/// as BM_Numeric (q + 0.05 rad, clamped): Newton steps on the exact chain from
+/// the seed, the cold solve where they miss. Counters: success, steps, and the
+/// share the warm steps answered.
+template <class P, class G> void BM_LegIkWarm(benchmark::State& state, P (*make)(), G (*geometry)()) {
+  const P p = make();
+  using C = typename decltype(p.model)::Chain;
+  using Q = std::remove_cvref_t<decltype(p.qs[0])>;
+  LegIk<C, double> ik(geometry());
+  Data<C, double> data;
+  std::vector<Pose<double>> targets;
+  std::vector<Q> seeds;
+  for (const auto& q : p.qs) {
+    targets.push_back(forward_kinematics(p.model, data, q));
+    seeds.push_back(p.model.clamp(q + Q::Constant(0.05)));
+  }
+  std::size_t i = 0, ok = 0, warm = 0;
+  long steps = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % kTargets;
+    const auto r = ik.solve(targets[k], LegIkMode::exact, seeds[k]);
+    ok += r.ok();
+    warm += r.warm;
+    steps += r.newton_steps;
+    benchmark::DoNotOptimize(r.q.data());
+  }
+  state.counters["success"] = double(ok) / double(i);
+  state.counters["steps"] = double(steps) / double(i);
+  state.counters["warm"] = double(warm) / double(i);
+}
+
 ChainGeometry<unitree_g1::LegChain, double> g1_geometry() { return unitree_g1::leg_geometry<double>(Side::left); }
 ChainGeometry<op3::LegChain, double> op3_geometry() { return op3::leg_geometry<double>(Side::left); }
 ChainGeometry<ExactYawRollPitch, double> exact_geometry() { return legkit::testing::six_dof_leg_geometry(); }
@@ -387,12 +418,16 @@ BENCHMARK_CAPTURE(BM_Kdl, exact_yaw_roll_pitch, exact_problem, 0)->Name("LegIk/e
 BENCHMARK_CAPTURE(BM_LegIk, op3, op3_uniform_problem, op3_geometry)->Name("LegIk/op3/generated");
 BENCHMARK_CAPTURE(BM_Numeric, op3, op3_uniform_problem)->Name("LegIk/op3/numeric");
 BENCHMARK_CAPTURE(BM_Kdl, op3, op3_uniform_problem, 0)->Name("LegIk/op3/KDL_LMA");
+BENCHMARK_CAPTURE(BM_LegIkWarm, op3, op3_uniform_problem, op3_geometry)->Name("LegIk/op3/generated_warm");
 BENCHMARK_CAPTURE(BM_LegIk, g1, g1_problem, g1_geometry)->Name("LegIk/g1_pitch_roll_yaw/generated");
 BENCHMARK_CAPTURE(BM_Numeric, g1, g1_problem)->Name("LegIk/g1_pitch_roll_yaw/numeric");
 BENCHMARK_CAPTURE(BM_Kdl, g1, g1_problem, 0)->Name("LegIk/g1_pitch_roll_yaw/KDL_LMA");
+BENCHMARK_CAPTURE(BM_LegIkWarm, g1, g1_problem, g1_geometry)->Name("LegIk/g1_pitch_roll_yaw/generated_warm");
 BENCHMARK_CAPTURE(BM_LegIk, random, random_problem, random_pitch_roll_yaw_geometry)->Name("LegIk/random_pitch_roll_yaw_4cm/generated");
 BENCHMARK_CAPTURE(BM_Numeric, random, random_problem)->Name("LegIk/random_pitch_roll_yaw_4cm/numeric");
 BENCHMARK_CAPTURE(BM_Kdl, random, random_problem, 0)->Name("LegIk/random_pitch_roll_yaw_4cm/KDL_LMA");
+BENCHMARK_CAPTURE(BM_LegIkWarm, random, random_problem, random_pitch_roll_yaw_geometry)
+    ->Name("LegIk/random_pitch_roll_yaw_4cm/generated_warm");
 BENCHMARK(BM_LegIkFumanoid)->Name("LegIk/fumanoid/generated");
 
 // The restarts' cost on targets the limits hold (not in bench-report's tables;

@@ -2,8 +2,9 @@
 // check, foot contact for both feet, the command filter (a new command every
 // fifth frame, as at the thesis' 20 commands/s) and the speed limiter at step
 // boundaries, every oscillator, the stabiliser slot, both legs' closed-form
-// IK in nearest mode and the limit clamp — for the FUmanoid and the OP3, float
-// and double. The walker really walks: the load cells follow its steps.
+// IK in nearest mode and the limit clamp — for the FUmanoid, the OP3 and the
+// G1 (its gyro feedback, its IK closed form plus Newton steps), float and
+// double. The walker really walks: the load cells follow its steps.
 // Target: <= 2 us a frame here (thesis: 5 ms on a 1 GHz Cortex-A8).
 #include <benchmark/benchmark.h>
 
@@ -13,10 +14,13 @@
 #include "legkit/gait/walker.hpp"
 #include "legkit/robots/fumanoid_walk.hpp"
 #include "legkit/robots/op3_walk.hpp"
+#include "legkit/robots/unitree_g1_walk.hpp"
 #include "legkit/stabilize/ankle_strategy.hpp"
 #include "legkit/stabilize/arm_swing.hpp"
 #include "legkit/stabilize/capture_point.hpp"
+#include "legkit/stabilize/gyro_feedback.hpp"
 #include "legkit/stabilize/hip_strategy.hpp"
+#include "legkit/stabilize/sagittal_ankle_strategy.hpp"
 #include "legkit/stabilize/stabilizer_sum.hpp"
 #include "legkit/stabilize/tilt_reduction.hpp"
 #include "legkit/stabilize/v_foot_placement.hpp"
@@ -27,14 +31,29 @@ namespace {
 template <class S> struct AllStabilizers : legkit::gait::DefaultPolicies<S> {
   using Stabilizer = legkit::stabilize::StabilizerSum<
       legkit::stabilize::AnkleStrategy<S>, legkit::stabilize::HipStrategy<S>, legkit::stabilize::TiltReduction<S>,
-      legkit::stabilize::ArmSwing<S>, legkit::stabilize::VFootPlacement<S>, legkit::stabilize::CapturePointStepping<S>>;
+      legkit::stabilize::ArmSwing<S>, legkit::stabilize::VFootPlacement<S>, legkit::stabilize::CapturePointStepping<S>,
+      legkit::stabilize::SagittalAnkleStrategy<S>, legkit::stabilize::GyroFeedback<S>>;
+};
+
+/// The walker with its default parameters and parts...
+template <class Robot, class Policies> struct Setup {
+  static legkit::gait::Walker<Robot, Policies> walker(const Robot& robot) {
+    return legkit::gait::Walker<Robot, Policies>(robot);
+  }
+};
+/// ... and the G1's with its own (its step frequency and lift, its gyro feedback).
+template <class S> struct Setup<legkit::unitree_g1::WalkAdaptor<S>, legkit::unitree_g1::WalkPolicies<S>> {
+  static auto walker(const legkit::unitree_g1::WalkAdaptor<S>& robot) {
+    return legkit::gait::Walker<legkit::unitree_g1::WalkAdaptor<S>, legkit::unitree_g1::WalkPolicies<S>>(
+        robot, legkit::unitree_g1::walker_params(robot), legkit::unitree_g1::walker_parts<S>());
+  }
 };
 
 template <class Robot, class Policies = legkit::gait::DefaultPolicies<typename Robot::Scalar>>
 void BM_WalkerFrame(benchmark::State& state) {
   using S = typename Robot::Scalar;
   const Robot robot;
-  legkit::gait::Walker<Robot, Policies> walker(robot);
+  auto walker = Setup<Robot, Policies>::walker(robot);
   legkit::SensorReadings<S> s;
   s.imu.accel_m_s2 = legkit::Vec3<S>(S(0), S(0), legkit::gravity_v<S>);
   walker.start();
@@ -65,5 +84,9 @@ BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::fumanoid::WalkAdaptor<double>, AllSta
     ->Name("Walker/frame/fumanoid_all_stabilizers/double");
 BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::fumanoid::WalkAdaptor<float>, AllStabilizers<float>)
     ->Name("Walker/frame/fumanoid_all_stabilizers/float");
+BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::unitree_g1::WalkAdaptor<double>, legkit::unitree_g1::WalkPolicies<double>)
+    ->Name("Walker/frame/g1/double");
+BENCHMARK_TEMPLATE(BM_WalkerFrame, legkit::unitree_g1::WalkAdaptor<float>, legkit::unitree_g1::WalkPolicies<float>)
+    ->Name("Walker/frame/g1/float");
 
 }  // namespace

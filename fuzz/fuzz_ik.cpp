@@ -2,7 +2,8 @@
 // robots, with calibrations moved by up to 2 cm, and the numeric solve_ik
 // (chain/numeric_ik.hpp) on the same chains: fuzzed targets (plausible poses
 // near the stance, far ones, NaN/inf, matrices that are no rotation), modes,
-// seeds and options. Oracles (the README's promises): q always finite and
+// warm-start seeds (the last answer, NaN, far, beyond the limits), and the
+// numeric solver's seeds and options. Oracles (the README's promises): q always finite and
 // inside the limits; "ok" only when the real chain's FK of q meets the
 // target (within the solver's own tolerance); bounded work (libFuzzer's
 // timeout).
@@ -55,11 +56,19 @@ template <class Chain, class S> void leg(Input& in, legkit::ChainGeometry<Chain,
   legkit::forward_kinematics(model, data, Q::Zero());
   const legkit::Pose<S> X0 = data.X_BaseTip();
   legkit::LegIk<Chain, S> ik(g);
+  Q last = ik.model().clamp(Q::Zero());
   for (int call = 0; call < 4 && !in.empty(); ++call) {
     const legkit::Pose<S> X = target<S>(in, X0);
     const auto mode = in.flag() ? legkit::LegIkMode::nearest : legkit::LegIkMode::exact;
-    const auto r = ik.solve(X, mode);
+    // Cold, or warm from the last answer or a fuzzed seed (NaN, far, outside the limits).
+    Q q_warm = ik.model().clamp(Q::Zero());
+    const int how = in.integer(0, 2);
+    if (how == 2)
+      for (int k = 0; k < Chain::dof; ++k) q_warm(k) = in.number<S>(-7.0, 7.0);
+    const auto r = how == 0 ? ik.solve(X, mode) : ik.solve(X, mode, how == 1 ? last : q_warm);
     LEGKIT_FUZZ_REQUIRE(inside(r.q, model.q_lower, model.q_upper));
+    LEGKIT_FUZZ_REQUIRE(!r.warm || r.ok());
+    last = r.q;
     if (r.ok()) {
       legkit::forward_kinematics(model, data, r.q);
       const S slack = S(4) * ik.tolerance + S(sizeof(S) == 4 ? 1e-5 : 1e-12);

@@ -144,19 +144,10 @@ TEST_CASE_TEMPLATE("no heap allocation in a walker frame with every stabiliser",
   CHECK(la.n > 50);
 }
 
-namespace {
-/// The G1's walker (examples/mujoco/sim/walk_runner.cpp): open loop, its gyro feedback the stabiliser.
-template <class S> struct G1Policies : gait::DefaultPolicies<S> {
-  using Contact = gait::NoContactSensing<S>;
-  using Stabilizer = stabilize::GyroFeedback<S>;
-};
-}  // namespace
-
 TEST_CASE_TEMPLATE("no heap allocation in the G1's walker frame with its gyro feedback", S, float, double) {
   const unitree_g1::WalkAdaptor<S> g1;
-  gait::WalkerParts<G1Policies<S>> parts;
-  parts.stabilizer = stabilize::GyroFeedback<S>(unitree_g1::gyro_feedback_params<S>());
-  gait::Walker<unitree_g1::WalkAdaptor<S>, G1Policies<S>> w(g1, unitree_g1::walker_params(g1), parts);
+  gait::Walker<unitree_g1::WalkAdaptor<S>, unitree_g1::WalkPolicies<S>> w(g1, unitree_g1::walker_params(g1),
+                                                                           unitree_g1::walker_parts<S>());
   Listener l;
   double sink = 0.0;
   const auto seen = count_allocations([&] { sink = frames(w, l); });

@@ -4,7 +4,8 @@
 // 4 cm between the hip axes and 2 cm between the ankle axes, tilted
 // placements, asymmetric masses), on the OP3, the G1 and the FUmanoid (both
 // sides): success on reachable targets, no wrong answer ever reported ok, and
-// the refusals (out of reach, non-rotations, NaN, unusable geometry).
+// the refusals (out of reach, non-rotations, NaN, unusable geometry); warm
+// starts from a nearby answer stay on its branch and fall back when they miss.
 // LEGKIT_LEG_IK_ROUND_TRIPS=N sets the round trips per family (default 10^4;
 // the README's figures: 10^5).
 #include "legkit/ik/leg_ik.hpp"
@@ -57,19 +58,37 @@ static_assert(detail::leg_ik_family<Chain<Revolute<Z>, Revolute<X>, Prismatic<Y>
                                           Revolute<X>>>() == LegIkFamily::none);
 
 
+template <class S> struct Expect;
+template <> struct Expect<double> { static constexpr double rate = 0.9999, err = 1e-9; };
+template <> struct Expect<float> { static constexpr double rate = 0.999, err = 1e-4; };
+
 struct Tally {
   long n = 0, ok = 0, wrong_ok = 0, steps = 0;
   double worst_pos = 0, worst_rot = 0;
+  /// Counts one answer r of the IK `ik` for the target X: q finite and inside
+  /// the limits whatever the status; an ok one re-checked on the double model
+  /// `truth` (a wrong ok if off by more than Expect's error). Returns r.ok().
+  template <class IK, class R, class C, class S = typename IK::Scalar>
+  bool add(const IK& ik, const R& r, const Model<C, double>& truth, Data<C, double>& d, const Pose<double>& X) {
+    ++n;
+    steps += r.newton_steps;
+    REQUIRE(detail::all_finite(r.q));
+    REQUIRE(ik.model().within_limits(r.q));
+    if (!r.ok()) return false;
+    ++ok;
+    const Pose<double>& Xr = forward_kinematics(truth, d, Vec<double, C::dof>(r.q.template cast<double>()));
+    const double ep = (Xr.p - X.p).norm(), er = legkit::testing::rot_err(Xr.R, X.R);
+    worst_pos = std::max(worst_pos, ep);
+    worst_rot = std::max(worst_rot, er);
+    if (!(ep <= Expect<S>::err && er <= Expect<S>::err)) ++wrong_ok;
+    return true;
+  }
   void report(const std::string& what) const {
     MESSAGE(what, ": ", ok, "/", n, " ok (", 100.0 * double(ok) / double(n), " %), ", wrong_ok,
             " wrong ok, worst ", worst_pos, " m / ", worst_rot, " rad, ", double(steps) / double(n),
             " Newton steps per target");
   }
 };
-
-template <class S> struct Expect;
-template <> struct Expect<double> { static constexpr double rate = 0.9999, err = 1e-9; };
-template <> struct Expect<float> { static constexpr double rate = 0.999, err = 1e-4; };
 
 /// Round trips on one leg: q uniform in the limits, its sole pose (double FK)
 /// as the target; every ok answer re-checked on a double model of the chain.
@@ -86,18 +105,7 @@ void round_trips(const ChainGeometry<C, double>& g, int n, std::mt19937& rng, Ta
     Pose<S> Xs;
     Xs.R = X.R.template cast<S>();
     Xs.p = X.p.template cast<S>();
-    const auto r = ik.solve(Xs);
-    ++t.n;
-    t.steps += r.newton_steps;
-    REQUIRE(detail::all_finite(r.q));
-    REQUIRE(ik.model().within_limits(r.q));
-    if (!r.ok()) continue;
-    ++t.ok;
-    const Pose<double>& Xr = forward_kinematics(truth, d, Vec<double, C::dof>(r.q.template cast<double>()));
-    const double ep = (Xr.p - X.p).norm(), er = legkit::testing::rot_err(Xr.R, X.R);
-    t.worst_pos = std::max(t.worst_pos, ep);
-    t.worst_rot = std::max(t.worst_rot, er);
-    if (!(ep <= Expect<S>::err && er <= Expect<S>::err)) ++t.wrong_ok;
+    t.add(ik, ik.solve(Xs), truth, d, X);
   }
 }
 
@@ -322,4 +330,148 @@ TEST_CASE("LegIk on the FUmanoid chain: a huge yaw (issue 13 finding 8) is never
   const auto r = refused.solve(Vec3<double>(0.01, 0.05, -0.3), 0.0);
   CHECK(r.status == LegIkStatus::invalid_input);
   CHECK(detail::all_finite(r.q));
+}
+
+namespace {
+/// Warm starts on one leg: q inside the limits (0.05 rad in from each) and
+/// within `spread` of `centre`, the target the sole pose at q + δ (|δ| ≤ 0.02
+/// rad per joint, about a frame of walking), q as the warm seed. Every ok
+/// answer re-checked on a double model; the warm path's answers (at most
+/// warm_newton_steps) must lie on the seed's branch (within 0.1 rad of q + δ:
+/// other branches lie far off); `quick_share` of the targets must take it.
+template <class C, class S>
+void warm_starts(const char* name, const ChainGeometry<C, double>& g, int n, unsigned seed, double quick_share,
+                 const Vec<double, 6>& centre = Vec<double, 6>::Zero(), double spread = 1e9) {
+  LegIk<C, S> ik(g);
+  const Model<C, double> truth(g);
+  Data<C, double> d;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  Tally t;
+  long quick = 0, off_branch = 0;
+  for (int trial = 0; trial < n; ++trial) {
+    Vec<double, C::dof> q, q_target;
+    for (int k = 0; k < C::dof; ++k) {
+      const double lo = std::max(truth.q_lower(k) + 0.05, centre(k) - spread);
+      const double hi = std::min(truth.q_upper(k) - 0.05, centre(k) + spread);
+      q(k) = std::uniform_real_distribution<double>(lo, hi)(rng);
+      q_target(k) = q(k) + jitter(rng);
+    }
+    const Pose<double> X = forward_kinematics(truth, d, q_target);
+    const Pose<S> Xs{X.R.template cast<S>(), X.p.template cast<S>()};
+    const auto r = ik.solve(Xs, LegIkMode::exact, Vec<S, 6>(q.template cast<S>()));
+    if (!t.add(ik, r, truth, d, X) || !r.warm) continue;
+    ++quick;
+    CHECK(r.newton_steps <= ik.warm_newton_steps);
+    off_branch += (r.q.template cast<double>() - q_target).template lpNorm<Eigen::Infinity>() > 0.1;
+  }
+  t.report(std::string(name) + " warm");
+  MESSAGE(std::string(name), ": ", quick, " of ", t.n, " answered by the warm Newton steps, ", off_branch,
+          " of those off the seed's branch");
+  CHECK(t.wrong_ok == 0);
+  CHECK(double(t.ok) >= Expect<S>::rate * double(t.n));
+  CHECK(t.worst_pos <= Expect<S>::err);
+  CHECK(t.worst_rot <= Expect<S>::err);
+  CHECK(off_branch == 0);
+  CHECK(double(quick) >= quick_share * double(t.n));
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("LegIk warm start (solve with q_warm): the G1, the OP3, random pitch-roll-yaw legs", S, float, double) {
+  const int n = round_trips() / 5;
+  // Over the whole joint space (near-singular hips and knees included: there
+  // Newton converges slowly and the cold solve answers).
+  warm_starts<unitree_g1::LegChain, S>("G1 left", unitree_g1::leg_geometry<double>(Side::left), n, 21, 0.97);
+  warm_starts<unitree_g1::LegChain, S>("G1 right", unitree_g1::leg_geometry<double>(Side::right), n, 22, 0.97);
+  warm_starts<op3::LegChain, S>("OP3 left", op3::leg_geometry<double>(Side::left), n, 23, 0.97);
+  std::mt19937 rng(24);
+  for (int c = 0; c < 10; ++c)
+    warm_starts<PitchRollYaw, S>("random pitch-roll-yaw", random_leg<PitchRollYaw>(rng, c % 2 == 0), n / 10,
+                                 30u + unsigned(c), 0.97);
+  // Walking: within 0.3 rad of a knees-bent stance, the warm path answers all but a few in 10^3.
+  Vec<double, 6> bent;
+  bent << -0.3, 0.0, 0.0, 0.6, -0.3, 0.0;
+  warm_starts<unitree_g1::LegChain, S>("G1 left, walking", unitree_g1::leg_geometry<double>(Side::left), n, 25, 0.998,
+                                       bent, 0.3);
+}
+
+TEST_CASE_TEMPLATE("LegIk warm start: bad or far seeds and unreachable targets fall back to the cold solve", S, float, double) {
+  const auto g = unitree_g1::leg_geometry<double>(Side::left);
+  LegIk<unitree_g1::LegChain, S> ik(g);
+  const Model<unitree_g1::LegChain, double> truth(g);
+  Data<unitree_g1::LegChain, double> d;
+  Vec<double, 6> q;
+  q << -0.3, 0.05, 0.1, 0.6, -0.3, 0.02;
+  const Pose<double> X = forward_kinematics(truth, d, q);
+  const Pose<S> Xs{X.R.template cast<S>(), X.p.template cast<S>()};
+  const auto cold = ik.solve(Xs);
+  REQUIRE(cold.ok());
+  // A NaN seed, a seed on another branch (knee straight, hip turned): the answer is the cold one's, checked.
+  Vec<S, 6> nan_seed = Vec<S, 6>::Zero();
+  nan_seed(2) = std::numeric_limits<S>::quiet_NaN();
+  Vec<S, 6> far_seed;
+  far_seed << S(1.5), S(0.4), S(-2), S(0), S(0.5), S(-0.2);
+  for (const Vec<S, 6>& seed : {nan_seed, far_seed}) {
+    const auto r = ik.solve(Xs, LegIkMode::exact, seed);
+    REQUIRE(r.ok());
+    CHECK_FALSE(r.warm);
+    const Pose<double>& Xr = forward_kinematics(truth, d, Vec<double, 6>(r.q.template cast<double>()));
+    CHECK((Xr.p - X.p).norm() <= Expect<S>::err);
+    CHECK(legkit::testing::rot_err(Xr.R, X.R) <= Expect<S>::err);
+  }
+  // The seed itself (or a near one): the warm steps answer.
+  const auto near = ik.solve(Xs, LegIkMode::exact, Vec<S, 6>(q.template cast<S>() + Vec<S, 6>::Constant(S(0.01))));
+  CHECK(near.ok());
+  CHECK(near.warm);
+  // An exact chain's closed form costs less than Newton steps: it answers, warm seed or not.
+  LegIk<YawRollPitch, S> exact(legkit::testing::six_dof_leg_geometry());
+  REQUIRE(exact.fit().exact);
+  const Model<YawRollPitch, S> em(legkit::testing::six_dof_leg_geometry());
+  Data<YawRollPitch, S> ed;
+  const Vec<S, 6> eq = Vec<S, 6>::Constant(S(0.2));
+  const auto er = exact.solve(forward_kinematics(em, ed, eq), LegIkMode::exact, eq);
+  CHECK(er.ok());
+  CHECK_FALSE(er.warm);
+  CHECK(er.newton_steps == 0);
+  // The warm Newton steps' count is part of the fallback's.
+  CHECK(ik.solve(Xs, LegIkMode::exact, far_seed).newton_steps >= cold.newton_steps);
+  // Beyond the reach, NaN, a non-rotation: never ok, q finite and inside the limits, nearest mode usable.
+  Pose<S> far = Xs, nan = Xs, bent = Xs;
+  far.p.z() -= S(1);
+  nan.p.y() = std::numeric_limits<S>::quiet_NaN();
+  bent.R *= S(2);
+  const Vec<S, 6> seed = q.template cast<S>();
+  for (const Pose<S>& T : {far, nan, bent}) {
+    for (LegIkMode mode : {LegIkMode::exact, LegIkMode::nearest}) {
+      const auto r = ik.solve(T, mode, seed);
+      CHECK_FALSE(r.ok());
+      CHECK(detail::all_finite(r.q));
+      CHECK(ik.model().within_limits(r.q));
+      CHECK(r.status == ik.solve(T, mode).status);
+    }
+  }
+  CHECK(ik.solve(nan, LegIkMode::exact, seed).status == LegIkStatus::invalid_input);
+  CHECK(ik.solve(bent, LegIkMode::exact, seed).status == LegIkStatus::not_a_rotation);
+}
+
+TEST_CASE_TEMPLATE("LegIk of the FUmanoid family takes the warm-start call and answers with its closed form", S, float, double) {
+  const auto g = fumanoid::leg_geometry<double>(Side::left);
+  LegIk<fumanoid::LegChain, S> ik(g);
+  const Model<fumanoid::LegChain, S> model(g);
+  Data<fumanoid::LegChain, S> d;
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (int i = 0; i < 200; ++i) {
+    Vec<S, fumanoid::LEG_DOF> q = Vec<S, fumanoid::LEG_DOF>::Zero();
+    for (int k = 0; k < fumanoid::LEG_DOF; ++k) q(k) = S(u(rng));
+    q = model.clamp(q);
+    const Pose<S> X = forward_kinematics(model, d, q);
+    for (const LegIkMode mode : {LegIkMode::exact, LegIkMode::nearest}) {
+      const auto cold = ik.solve(X, mode);
+      const auto warm = ik.solve(X, mode, q);
+      CHECK(warm.status == cold.status);
+      CHECK(warm.q == cold.q);
+      CHECK_FALSE(warm.warm);
+    }
+  }
 }

@@ -74,9 +74,7 @@ template <class S> struct StabilizedOpenLoopPolicies : StabilizedPolicies<S> {
   using Contact = gait::NoContactSensing<S>;
 };
 /// The G1's walker: open loop, the gyro feedback its stabiliser.
-template <class S> struct GyroOpenLoopPolicies : LipmOpenLoopPolicies<S> {
-  using Stabilizer = stabilize::GyroFeedback<S>;
-};
+template <class S> using GyroOpenLoopPolicies = unitree_g1::WalkPolicies<S>;
 template <class S> struct PreviewPolicies : gait::DefaultPolicies<S> {
   using WeightShift = gait::PreviewSway<S>;
 };

@@ -88,6 +88,7 @@ template <class Scalar_, int Dof> struct LegIkSolution : LegIkResult<Scalar_, Do
   Scalar_ position_error{};  ///< m, real chain FK of q against the target (ok: ≤ tolerance)
   Scalar_ rotation_error{};  ///< rad
   int newton_steps = 0;      ///< Newton (or LM) steps taken on the exact chain
+  bool warm = false;         ///< answered by a warm start's Newton steps (solve with q_warm), not the closed form
 };
 
 namespace detail {

@@ -49,6 +49,13 @@ template <class Scalar_> class LegIk<fumanoid::LegChain, Scalar_, LegIkFamily::f
     return solve_impl(X_TorsoSole, yaw, o, true);
   }
 
+  /// The six_dof family's warm-start call, for code written against any
+  /// LegIk: the FUmanoid's closed form costs less than Newton steps from a
+  /// seed (one FK check), so q_warm is not used and r.warm stays false.
+  Result solve(const Pose<Scalar_>& X_TorsoSole, LegIkMode mode, const Configuration& /*q_warm*/) noexcept {
+    return solve(X_TorsoSole, mode);
+  }
+
   const LegIkFit<Scalar_>& fit() const noexcept { return fit_; }
   const Model<Chain, Scalar_>& model() const noexcept { return model_; }
   const fumanoid::LegIk<Scalar_>& closed_form() const noexcept { return closed_; }

@@ -216,6 +216,42 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     return nearest_or_safe(res, mode, nearest);
   }
 
+  /// Warm start, for a target near one solved before (the last frame's):
+  /// Newton steps on the exact chain from q_warm first, at most
+  /// `warm_newton_steps` of at most 0.2 rad per joint each, so the answer stays
+  /// on q_warm's branch; ok, as ever, only inside the limits and where the
+  /// chain's FK meets the target. Where they do not converge (a far or
+  /// unreachable target, a non-finite q_warm), and on an exact chain, whose
+  /// closed form costs less, the cold solve(X_BaseSole, mode); its Newton steps
+  /// count the warm ones too.
+  Result solve(const Pose<Scalar_>& X_BaseSole, LegIkMode mode, const Configuration& q_warm) noexcept {
+    using S = Scalar_;
+    int steps = 0;
+    if (!fit_.exact && fit_.valid && warm_newton_steps > 0 && detail::all_finite(q_warm) &&
+        detail::all_finite(X_BaseSole.R) && detail::all_finite(X_BaseSole.p) &&
+        detail::is_rotation_matrix(X_BaseSole.R, detail::rotation_slack<S>()) &&
+        (X_BaseSole.p - X0_.p).norm() <= S(1e6) * scale_) {
+      Result res;
+      Configuration q = q_warm;
+      const RefineResult<S> fit = refine(X_BaseSole, q, warm_newton_steps);
+      steps = fit.steps;
+      bool inside = fit.converged;
+      for (int k = 0; k < 6 && inside; ++k)
+        inside = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
+      if (inside && check(X_BaseSole, q, res)) {
+        res.q = q;
+        res.status = LegIkStatus::ok;
+        res.clamped = false;
+        res.newton_steps = steps;
+        res.warm = true;
+        return res;
+      }
+    }
+    Result res = solve(X_BaseSole, mode);
+    res.newton_steps += steps;
+    return res;
+  }
+
   const LegIkFit<Scalar_>& fit() const noexcept { return fit_; }
   const Model<Chain_, Scalar_>& model() const noexcept { return model_; }
   const Configuration& reference() const noexcept { return reference_; }
@@ -224,6 +260,13 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   const Vec3<Scalar_>& hip_point() const noexcept { return hip_; }
   const Vec3<Scalar_>& ankle_point() const noexcept { return ankle_; }
 
+  /// Bound of the Newton steps of a warm start (solve with q_warm) before the
+  /// cold solve. Measured (bench LegIk/*/generated_warm, seeds 0.05 rad off in
+  /// every joint, 64 targets uniform in the limits' middle 80 %): with 6 the
+  /// warm steps answer 97 % on the G1 and the OP3 (4: 84-88 %, at more cost;
+  /// 8: no more); targets 0.02 rad from the seed near a walking stance take
+  /// 3.2 (double) and 2.0 (float) per target (test_leg_ik).
+  int warm_newton_steps = 6;
   /// Bound of the Newton steps per branch on a non-exact chain (each one FK and
   /// Jacobian, ~0.2 µs); assumed: 3 cm hip offsets need 3-5.
   int max_newton_steps = 8;

@@ -12,6 +12,7 @@
 #include "legkit/gait/adaptor_state.hpp"
 #include "legkit/gait/stance.hpp"
 #include "legkit/gait/walker_params.hpp"
+#include "legkit/gait/walker_policies.hpp"
 #include "legkit/gait/walker_robot.hpp"
 #include "legkit/ik/leg_ik.hpp"
 #include "legkit/robots/unitree_g1.hpp"
@@ -87,9 +88,15 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
 
   /// The leg's joints for a sole pose in the pelvis frame (LegIk, nearest
   /// mode: ok only if the exact chain meets the target; otherwise the nearest
-  /// safe q inside the limits and why).
+  /// safe q inside the limits and why). Warm-started from this leg's last ok
+  /// answer (Newton steps from it; the closed form where they miss): the
+  /// walker's targets move a few millimetres a frame.
   gait::LegSolve solve_leg(Side s, const gait::FootTarget<Scalar_>& t, Joints& q) noexcept {
-    const auto r = ik_[index(s)].solve(State::sole_pose(t), LegIkMode::nearest);
+    const std::size_t i = index(s);
+    const auto r = warm_[i] ? ik_[i].solve(State::sole_pose(t), LegIkMode::nearest, last_[i])
+                            : ik_[i].solve(State::sole_pose(t), LegIkMode::nearest);
+    warm_[i] = r.ok();
+    if (r.ok()) last_[i] = r.q;
     q.template segment<LEG_DOF>(BodyChains::leg_offset(s)) = r.q;
     return {r.status, r.clamped};
   }
@@ -123,6 +130,8 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
 
   Body body_;
   LegIk<LegChain, Scalar_> ik_[2];
+  LegQ last_[2] = {LegQ::Zero(), LegQ::Zero()};  ///< each leg's last ok answer, if warm_
+  bool warm_[2] = {false, false};
 };
 
 /// The G1's walker parameters. Tuned in MuJoCo (`walk_demo --robot g1`, README
@@ -151,6 +160,22 @@ template <class Scalar_> [[nodiscard]] stabilize::GyroFeedbackParams<Scalar_> gy
   g.hip_roll_per_rad_s = Scalar_(-0.5);
   g.max_rad = Scalar_(0.12);
   return g;
+}
+
+/// The G1's walker policies: open loop (the model has no foot load cells, so
+/// contact comes from the step timing) and the gyro feedback as its
+/// stabiliser; the rest the thesis' defaults.
+template <class Scalar_> struct WalkPolicies : gait::DefaultPolicies<Scalar_> {
+  using Contact = gait::NoContactSensing<Scalar_>;
+  using Stabilizer = stabilize::GyroFeedback<Scalar_>;
+};
+
+/// The policy instances for WalkPolicies: the gyro feedback with
+/// gyro_feedback_params(), every other part default.
+template <class Scalar_> [[nodiscard]] gait::WalkerParts<WalkPolicies<Scalar_>> walker_parts() noexcept {
+  gait::WalkerParts<WalkPolicies<Scalar_>> parts;
+  parts.stabilizer = stabilize::GyroFeedback<Scalar_>(gyro_feedback_params<Scalar_>());
+  return parts;
 }
 
 }  // namespace legkit::unitree_g1
