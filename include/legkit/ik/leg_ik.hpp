@@ -22,6 +22,9 @@
 //    geometry departs from that leg's parametrisation, the closed form seeds
 //    solve_ik on the exact chain with HIP_PITCH locked.
 // Any other chain fails to compile with a message that names solve_ik.
+// solve(X, mode, q_warm) starts from a nearby answer (the last frame's):
+// Newton steps on the exact chain first (six_dof), the cold solve where they
+// miss; the FUmanoid family answers it with its closed form.
 #pragma once
 
 #include "legkit/ik/leg_ik_family.hpp"
