@@ -162,12 +162,16 @@ TEST_CASE("G1 servos: torque-limited as the description says, critically damped;
   REQUIRE(desc.servo_torque_limits_Nm.size() == desc.joints.size());
   sim::Simulation s(desc);
   const mjModel* m = s.model();
-  for (std::size_t k = 0; k < desc.joints.size(); ++k) {
-    const int j = mj_name2id(m, mjOBJ_JOINT, desc.joints[k].c_str());
+  const auto actuator_of = [&](int j) {  // the position actuator driving joint j (MuJoCo's own tables)
     int act = -1;
     for (int a = 0; a < m->nu; ++a)
       if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == j) act = a;
     REQUIRE(act >= 0);
+    return act;
+  };
+  for (std::size_t k = 0; k < desc.joints.size(); ++k) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, desc.joints[k].c_str());
+    const int act = actuator_of(j);
     CHECK(m->actuator_forcelimited[act] == 1);
     CHECK(m->actuator_forcerange[2 * act] == -desc.servo_torque_limits_Nm[k]);
     CHECK(m->actuator_forcerange[2 * act + 1] == desc.servo_torque_limits_Nm[k]);
@@ -184,10 +188,7 @@ TEST_CASE("G1 servos: torque-limited as the description says, critically damped;
   q(knee) = 2.0;
   s.command(q);
   s.step();
-  const int j = mj_name2id(m, mjOBJ_JOINT, "left_knee_joint");
-  int act = -1;
-  for (int a = 0; a < m->nu; ++a)
-    if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_trnid[2 * a] == j) act = a;
+  const int act = actuator_of(mj_name2id(m, mjOBJ_JOINT, "left_knee_joint"));
   CHECK(m->actuator_gainprm[mjNGAIN * act] * 2.0 > desc.servo_torque_limits_Nm[knee]);
   CHECK(std::abs(s.data()->actuator_force[act]) == doctest::Approx(desc.servo_torque_limits_Nm[knee]));
   // One limit per joint, each a positive number, or the harness refuses the description.

@@ -71,7 +71,61 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
   /// X_BaseSole: the target tip pose in the chain's base frame. Never NaN out;
   /// ok only if the chain's FK of q meets the target within `tolerance`.
   Result solve(const Pose<Scalar_>& X_BaseSole, LegIkMode mode = LegIkMode::exact) noexcept {
-    using S = Scalar_;
+    return solve_from(X_BaseSole, mode, nullptr);
+  }
+
+  /// Warm start, for a target near one solved before (the last frame's):
+  /// Newton steps on the exact chain from q_warm first, at most
+  /// `warm_newton_steps` of at most 0.2 rad per joint each, so the answer stays
+  /// on q_warm's branch (r.warm); ok, as ever, only inside the limits and where
+  /// the chain's FK meets the target. Where they do not converge (a far or
+  /// unreachable target, a non-finite q_warm), and on an exact chain, whose
+  /// closed form costs less, the cold solve above, which also refuses bad
+  /// targets; its Newton steps count the warm ones too.
+  Result solve(const Pose<Scalar_>& X_BaseSole, LegIkMode mode, const Configuration& q_warm) noexcept {
+    return solve_from(X_BaseSole, mode, &q_warm);
+  }
+
+  const LegIkFit<Scalar_>& fit() const noexcept { return fit_; }
+  const Model<Chain_, Scalar_>& model() const noexcept { return model_; }
+  const Configuration& reference() const noexcept { return reference_; }
+  void set_reference(const Configuration& q) noexcept { reference_ = model_.clamp(q); }
+  /// The ideal hip point (the hip axes' crossing) and ankle point at q = 0, base frame.
+  const Vec3<Scalar_>& hip_point() const noexcept { return hip_; }
+  const Vec3<Scalar_>& ankle_point() const noexcept { return ankle_; }
+
+  /// Bound of the Newton steps of a warm start (solve with q_warm) before the
+  /// cold solve. Measured (bench LegIk/*/generated_warm, seeds 0.05 rad off in
+  /// every joint, 64 targets uniform in the limits' middle 80 %): with 6 the
+  /// warm steps answer 97 % on the G1 and the OP3 (4: 84-88 %, at more cost;
+  /// 8: no more); targets 0.02 rad from the seed near a walking stance take
+  /// 3.2 (double) and 2.0 (float) per target (test_leg_ik).
+  int warm_newton_steps = 6;
+  /// Bound of the Newton steps per branch on a non-exact chain (each one FK and
+  /// Jacobian, ~0.2 µs); assumed: 3 cm hip offsets need 3-5.
+  int max_newton_steps = 8;
+  /// Bound of the target corrections per branch on a non-exact chain (each one
+  /// closed form and FK); assumed: the error shrinks ~10× a pass at 3 cm offsets.
+  int max_target_corrections = 8;
+  /// Branches the LM fallback starts from (each at most 40 FK evaluations,
+  /// ~8 µs); assumed: all 8 are needed for 99.99 % at 4 cm hip offsets.
+  int lm_branches = 8;
+  /// Spread-seed restarts of a last LM from the reference (0: none); assumed:
+  /// 8 lift the random 4 cm families from 99.9 % to 99.99 %, 64 the G1 (hips
+  /// near gimbal lock, joints near their wide limits) from 99.97 % to 99.99 %
+  /// and the OP3 from 99.990 % to 99.997 % (10^5 round trips a leg). Only
+  /// targets every branch missed get here (about 1 in 10^4); each restart is
+  /// at most 100 FK + Jacobian evaluations (~20 µs on a PC), so such a call
+  /// can take 1-2 ms: for a hard per-frame budget set it lower.
+  int lm_restarts = 64;
+  /// m and rad: the answer's FK error bound (detail::leg_ik_tolerance).
+  Scalar_ tolerance{};
+
+ private:
+  using S = Scalar_;
+
+  /// solve() and its warm start (q_warm: null for the cold solve).
+  Result solve_from(const Pose<S>& X_BaseSole, LegIkMode mode, const Configuration* q_warm) noexcept {
     Result res;
     res.q = safe_;
     res.clamped = mode == LegIkMode::nearest;
@@ -85,6 +139,23 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     if (!((X_BaseSole.p - X0_.p).norm() <= S(1e6) * scale_)) {
       res.status = LegIkStatus::too_far;
       return nearest_or_safe(res, mode, Configuration(safe_));
+    }
+    // Warm start: Newton steps from the seed first, the closed form where they miss.
+    if (q_warm != nullptr && !fit_.exact && warm_newton_steps > 0 && detail::all_finite(*q_warm)) {
+      Configuration q = *q_warm;
+      const RefineResult<S> fit = refine(X_BaseSole, q, warm_newton_steps);
+      res.newton_steps = fit.steps;
+      bool inside = fit.converged;
+      for (int k = 0; k < 6 && inside; ++k)
+        inside = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
+      if (inside && check(X_BaseSole, q, res)) {
+        res.q = q;
+        res.status = LegIkStatus::ok;
+        res.clamped = false;
+        res.warm = true;
+        return res;
+      }
+      res.position_error = res.rotation_error = S(0);  // the cold solve's own, if it checks any
     }
     std::array<Configuration, 8> cand;
     std::array<bool, 8> have{};
@@ -215,80 +286,6 @@ template <class Chain_, class Scalar_> class LegIk<Chain_, Scalar_, LegIkFamily:
     }
     return nearest_or_safe(res, mode, nearest);
   }
-
-  /// Warm start, for a target near one solved before (the last frame's):
-  /// Newton steps on the exact chain from q_warm first, at most
-  /// `warm_newton_steps` of at most 0.2 rad per joint each, so the answer stays
-  /// on q_warm's branch; ok, as ever, only inside the limits and where the
-  /// chain's FK meets the target. Where they do not converge (a far or
-  /// unreachable target, a non-finite q_warm), and on an exact chain, whose
-  /// closed form costs less, the cold solve(X_BaseSole, mode); its Newton steps
-  /// count the warm ones too.
-  Result solve(const Pose<Scalar_>& X_BaseSole, LegIkMode mode, const Configuration& q_warm) noexcept {
-    using S = Scalar_;
-    int steps = 0;
-    if (!fit_.exact && fit_.valid && warm_newton_steps > 0 && detail::all_finite(q_warm) &&
-        detail::all_finite(X_BaseSole.R) && detail::all_finite(X_BaseSole.p) &&
-        detail::is_rotation_matrix(X_BaseSole.R, detail::rotation_slack<S>()) &&
-        (X_BaseSole.p - X0_.p).norm() <= S(1e6) * scale_) {
-      Result res;
-      Configuration q = q_warm;
-      const RefineResult<S> fit = refine(X_BaseSole, q, warm_newton_steps);
-      steps = fit.steps;
-      bool inside = fit.converged;
-      for (int k = 0; k < 6 && inside; ++k)
-        inside = detail::snap_into(q(k), model_.q_lower(k), model_.q_upper(k), detail::limit_slack<S>());
-      if (inside && check(X_BaseSole, q, res)) {
-        res.q = q;
-        res.status = LegIkStatus::ok;
-        res.clamped = false;
-        res.newton_steps = steps;
-        res.warm = true;
-        return res;
-      }
-    }
-    Result res = solve(X_BaseSole, mode);
-    res.newton_steps += steps;
-    return res;
-  }
-
-  const LegIkFit<Scalar_>& fit() const noexcept { return fit_; }
-  const Model<Chain_, Scalar_>& model() const noexcept { return model_; }
-  const Configuration& reference() const noexcept { return reference_; }
-  void set_reference(const Configuration& q) noexcept { reference_ = model_.clamp(q); }
-  /// The ideal hip point (the hip axes' crossing) and ankle point at q = 0, base frame.
-  const Vec3<Scalar_>& hip_point() const noexcept { return hip_; }
-  const Vec3<Scalar_>& ankle_point() const noexcept { return ankle_; }
-
-  /// Bound of the Newton steps of a warm start (solve with q_warm) before the
-  /// cold solve. Measured (bench LegIk/*/generated_warm, seeds 0.05 rad off in
-  /// every joint, 64 targets uniform in the limits' middle 80 %): with 6 the
-  /// warm steps answer 97 % on the G1 and the OP3 (4: 84-88 %, at more cost;
-  /// 8: no more); targets 0.02 rad from the seed near a walking stance take
-  /// 3.2 (double) and 2.0 (float) per target (test_leg_ik).
-  int warm_newton_steps = 6;
-  /// Bound of the Newton steps per branch on a non-exact chain (each one FK and
-  /// Jacobian, ~0.2 µs); assumed: 3 cm hip offsets need 3-5.
-  int max_newton_steps = 8;
-  /// Bound of the target corrections per branch on a non-exact chain (each one
-  /// closed form and FK); assumed: the error shrinks ~10× a pass at 3 cm offsets.
-  int max_target_corrections = 8;
-  /// Branches the LM fallback starts from (each at most 40 FK evaluations,
-  /// ~8 µs); assumed: all 8 are needed for 99.99 % at 4 cm hip offsets.
-  int lm_branches = 8;
-  /// Spread-seed restarts of a last LM from the reference (0: none); assumed:
-  /// 8 lift the random 4 cm families from 99.9 % to 99.99 %, 64 the G1 (hips
-  /// near gimbal lock, joints near their wide limits) from 99.97 % to 99.99 %
-  /// and the OP3 from 99.990 % to 99.997 % (10^5 round trips a leg). Only
-  /// targets every branch missed get here (about 1 in 10^4); each restart is
-  /// at most 100 FK + Jacobian evaluations (~20 µs on a PC), so such a call
-  /// can take 1-2 ms: for a hard per-frame budget set it lower.
-  int lm_restarts = 64;
-  /// m and rad: the answer's FK error bound (detail::leg_ik_tolerance).
-  Scalar_ tolerance{};
-
- private:
-  using S = Scalar_;
 
   /// A joint angle moved by whole turns towards its limits' middle if outside.
   S wrap_into(const S& x, int k) const noexcept {

@@ -93,9 +93,7 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
   /// walker's targets move a few millimetres a frame.
   gait::LegSolve solve_leg(Side s, const gait::FootTarget<Scalar_>& t, Joints& q) noexcept {
     const std::size_t i = index(s);
-    const auto r = warm_[i] ? ik_[i].solve(State::sole_pose(t), LegIkMode::nearest, last_[i])
-                            : ik_[i].solve(State::sole_pose(t), LegIkMode::nearest);
-    warm_[i] = r.ok();
+    const auto r = ik_[i].solve(State::sole_pose(t), LegIkMode::nearest, last_[i]);
     if (r.ok()) last_[i] = r.q;
     q.template segment<LEG_DOF>(BodyChains::leg_offset(s)) = r.q;
     return {r.status, r.clamped};
@@ -130,8 +128,7 @@ template <class Scalar_> class WalkAdaptor : public gait::AdaptorState<Scalar_, 
 
   Body body_;
   LegIk<LegChain, Scalar_> ik_[2];
-  LegQ last_[2] = {LegQ::Zero(), LegQ::Zero()};  ///< each leg's last ok answer, if warm_
-  bool warm_[2] = {false, false};
+  LegQ last_[2] = {knees_bent(), knees_bent()};  ///< each leg's last ok answer (the warm seed)
 };
 
 /// The G1's walker parameters. Tuned in MuJoCo (`walk_demo --robot g1`, README
